@@ -1,13 +1,33 @@
 package org.lagsim.estimate;
 
+import org.lagsim.fourier.Fft2D;
+import org.lagsim.fourier.Spectra;
 import org.lagsim.optics.Optics;
+import org.lagsim.recon.BandSeparation;
 import org.lagsim.recon.SimFrame;
 
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.Collections;
+import java.util.List;
+import java.util.Locale;
+import java.util.stream.IntStream;
+
 /**
- * Finds the illumination parameters (k-vector, phases, modulation per angle) of a raw SIM frame
- * by cross-correlating the separated bands over the whole raw spectrum.
+ * Finds the illumination parameters (k-vector, phases, modulation per angle) of a raw SIM frame.
+ *
+ * <p>Per angle the +1 band is separated assuming nominal phase steps and cross-correlated with the
+ * zero-order band over the whole raw spectrum at once (one FFT of a real-space product on the 2x
+ * grid, so there is no wrap-around and patterns beyond the widefield cutoff are found through the
+ * overlap of the two bands). The peak is refined to sub-bin accuracy by evaluating the correlation
+ * directly at non-integer k, which costs one pass over the product per trial instead of an FFT.
+ * Phases come from the correlation of each raw image with the zero-order band shifted by k, the
+ * modulation from a least-squares fit of the separated +1 band against that shifted band. Angles
+ * whose |k| or direction disagree with the others are searched again in a narrower ring.
  */
 public final class IlluminationEstimator {
+    private static final double OTF_MASK = 0.02;
+
     private IlluminationEstimator() {}
 
     /**
@@ -15,6 +35,539 @@ public final class IlluminationEstimator {
      * @throws IllegalArgumentException when no pattern can be found, with a message saying what to check
      */
     public static IlluminationParameters estimate(SimFrame frame, Optics optics, double background, EstimationSettings settings) {
-        throw new UnsupportedOperationException("estimator under construction");
+        return estimateDetailed(frame, optics, background, settings).parameters();
+    }
+
+    /** As {@link #estimate}, with the peak contrast per angle and notes on corrections made. */
+    public static EstimationResult estimateDetailed(SimFrame frame, Optics optics, double background, EstimationSettings settings) {
+        frame.validateData();
+        return new Work(frame, optics, background, settings).run();
+    }
+
+    /** All state of one estimation. */
+    private static final class Work {
+        final SimFrame frame;
+        final Optics optics;
+        final EstimationSettings settings;
+        final double background;
+        final int x0, y0, cw, ch;  // crop in the raw frame
+        final int n, m;            // raw transform size
+        final int n2, m2;          // 2x transform size
+        final int nA, nP;
+        float[][] spec;            // windowed raw spectra, n x m complex
+        float[] otf;               // detection OTF on the raw grid
+        float[] c0;                // mean spectrum of all planes
+        float[] a2;                // c0 * otf on the 2x grid, real space (refinement)
+        float[] a2w;               // whitened c0 on the 2x grid, real space (coarse search)
+        float[] c0up;              // c0 on the 2x grid, real space
+        double noisePerBin;        // noise power per bin of one raw plane
+        final List<String> notes = Collections.synchronizedList(new ArrayList<>());
+
+        Work(SimFrame frame, Optics optics, double background, EstimationSettings settings) {
+            this.frame = frame;
+            this.optics = optics;
+            this.settings = settings;
+            this.background = background;
+            cw = Math.min(frame.width(), settings.maxFieldPx());
+            ch = Math.min(frame.height(), settings.maxFieldPx());
+            x0 = (frame.width() - cw) / 2;
+            y0 = (frame.height() - ch) / 2;
+            n = Fft2D.smoothSize(cw);
+            m = Fft2D.smoothSize(ch);
+            n2 = 2 * n;
+            m2 = 2 * m;
+            nA = frame.nAngles();
+            nP = frame.nPhases();
+        }
+
+        EstimationResult run() {
+            transformPlanes();
+            AngleResult[] res = new AngleResult[nA];
+            IntStream.range(0, nA).parallel().forEach(a -> res[a] = new AngleResult(a).searchAndFit(Double.NaN, Double.NaN, null));
+            checkConsistency(res);
+            List<AngleParameters> out = new ArrayList<>();
+            double[] contrast = new double[nA];
+            for (int a = 0; a < nA; a++) {
+                out.add(res[a].toParameters());
+                contrast[a] = res[a].contrast;
+            }
+            return new EstimationResult(new IlluminationParameters(out), contrast, notes);
+        }
+
+        /** Background-subtracted, windowed (so the field's borders don't streak the spectrum) raw spectra. */
+        void transformPlanes() {
+            float[] win = window();
+            spec = new float[frame.nPlanes()][];
+            Fft2D fft = Fft2D.of(n, m);
+            IntStream.range(0, frame.nPlanes()).parallel().forEach(i -> {
+                float[] src = frame.plane(i);
+                float[] c = new float[2 * n * m];
+                for (int y = 0; y < ch; y++)
+                    for (int x = 0; x < cw; x++)
+                        c[2 * (y * n + x)] = (float) ((src[(y + y0) * frame.width() + x + x0] - background) * win[y * cw + x]);
+                Fft2D.of(n, m).forward(c);
+                spec[i] = c;
+            });
+            otf = new float[n * m];
+            for (int v = 0; v < m; v++)
+                for (int u = 0; u < n; u++) otf[v * n + u] = (float) optics.otf(Spectra.frequency(u, n), Spectra.frequency(v, m));
+            c0 = new float[2 * n * m];
+            for (float[] s : spec) for (int i = 0; i < c0.length; i++) c0[i] += s[i] / frame.nPlanes();
+            noisePerBin = noiseFloor();
+            a2w = toDoubleGrid(whitened(c0, noisePerBin / frame.nPlanes()));
+            a2 = toDoubleGrid(otfWeighted(c0));
+            c0up = toDoubleGrid(c0);
+            if (fft == null) throw new AssertionError();
+        }
+
+        float[] window() {
+            float[] w = new float[cw * ch];
+            double[] wx = taper(cw), wy = taper(ch);
+            for (int y = 0; y < ch; y++) for (int x = 0; x < cw; x++) w[y * cw + x] = (float) (wx[x] * wy[y]);
+            return w;
+        }
+
+        static double[] taper(int len) {
+            double[] t = new double[len];
+            int edge = Math.max(8, len / 10);
+            for (int i = 0; i < len; i++) {
+                int d = Math.min(i, len - 1 - i);
+                t[i] = d >= edge ? 1 : 0.5 - 0.5 * Math.cos(Math.PI * (d + 0.5) / edge);
+            }
+            return t;
+        }
+
+        /** Mean power of one plane's spectrum outside the OTF support, where only noise lives; 0 when there is no such region. */
+        double noiseFloor() {
+            double fc = optics.cutoffCyclesPerPx();
+            double s = 0;
+            long cnt = 0;
+            for (int v = 0; v < m; v++)
+                for (int u = 0; u < n; u++) {
+                    double fx = Spectra.frequency(u, n), fy = Spectra.frequency(v, m);
+                    if (Math.hypot(fx, fy) < 1.1 * fc) continue;
+                    for (float[] sp : spec) {
+                        int i = 2 * (v * n + u);
+                        s += sp[i] * sp[i] + sp[i + 1] * sp[i + 1];
+                    }
+                    cnt += spec.length;
+                }
+            return cnt < 64 ? 0 : s / cnt;
+        }
+
+        /**
+         * The spectrum with unit magnitude where signal dominates, fading out where noise does, times
+         * the OTF. Without this the object's mean and low frequencies dominate the correlation and pull
+         * the peak towards small |k| whenever the pattern lies near or beyond the widefield cutoff.
+         */
+        float[] whitened(float[] s, double noisePower) {
+            double eps = Math.sqrt(Math.max(noisePower, 1e-30)) * 2;
+            float[] out = new float[s.length];
+            for (int i = 0; i < n * m; i++) {
+                double re = s[2 * i], im = s[2 * i + 1];
+                double g = otf[i] / (Math.hypot(re, im) + eps);
+                out[2 * i] = (float) (re * g);
+                out[2 * i + 1] = (float) (im * g);
+            }
+            return out;
+        }
+
+        float[] otfWeighted(float[] s) {
+            float[] out = new float[s.length];
+            for (int i = 0; i < n * m; i++) { out[2 * i] = s[2 * i] * otf[i]; out[2 * i + 1] = s[2 * i + 1] * otf[i]; }
+            return out;
+        }
+
+        float[] toDoubleGrid(float[] rawSpec) {
+            float[] p = Spectra.zeroPadToDouble(rawSpec, n, m);
+            Fft2D.of(n2, m2).inverse(p);
+            return p;
+        }
+
+        void checkConsistency(AngleResult[] res) {
+            if (nA < 2) return;
+            double[] mags = new double[nA];
+            for (int a = 0; a < nA; a++) mags[a] = res[a].kMag();
+            double[] sorted = mags.clone();
+            Arrays.sort(sorted);
+            double median = sorted[nA / 2];
+            for (int a = 0; a < nA; a++) {
+                boolean badMag = Math.abs(mags[a] - median) > 0.04 * median;
+                boolean badDir = false;
+                for (int b = 0; b < nA; b++)
+                    if (b != a && lineAngleDeg(res[a].angle(), res[b].angle()) < 20 && res[a].contrast <= res[b].contrast) badDir = true;
+                if (!badMag && !badDir) continue;
+                List<Double> others = new ArrayList<>();
+                for (int b = 0; b < nA; b++) if (b != a) others.add(res[b].angle());
+                AngleResult again = new AngleResult(a).searchAndFit(median * 0.97, median * 1.03, others);
+                notes.add(String.format(Locale.ROOT, "angle %d: |k| %.4f cycles/px %s; searched again near |k| %.4f and found %.4f at %.1f deg (peak contrast %.1f -> %.1f)",
+                        a + 1, mags[a], badMag ? "disagreed with the other angles" : "pointed like another angle", median,
+                        again.kMag(), Math.toDegrees(again.angle()), res[a].contrast, again.contrast));
+                if (again.contrast > 0) res[a] = again;
+            }
+        }
+
+        static double lineAngleDeg(double a, double b) {
+            double d = Math.abs(Math.toDegrees(a - b)) % 180;
+            return Math.min(d, 180 - d);
+        }
+
+        /** Search, refinement and fits of one angle. */
+        final class AngleResult {
+            final int angle;
+            double kx, ky, contrast, modulation;
+            double[] phases;
+            float[] q; // conj(a) * b on the 2x grid
+
+            AngleResult(int angle) { this.angle = angle; }
+
+            double kMag() { return Math.hypot(kx, ky); }
+            double angle() { return Math.atan2(ky, kx); }
+
+            AngleResult searchAndFit(double ringMin, double ringMax, List<Double> avoidDirections) {
+                // Nominal separation: equidistant steps in raw order.
+                double[] nominal = AngleParameters.equidistantPhases(0, nP);
+                float[] plus = plusBand(BandSeparation.forPhases(nominal));
+                // Whitened bands find the peak robustly; OTF-weighted bands locate it without bias.
+                buildProduct(a2w, toDoubleGrid(whitened(plus, plusNoise(BandSeparation.forPhases(nominal)))));
+                coarsePeak(ringMin, ringMax, avoidDirections);
+                buildProduct(a2, toDoubleGrid(otfWeighted(plus)));
+                refine();
+                fitPhasesAndModulation();
+                // With the real phases the band separates cleanly: refine k once more on it.
+                if (settings.perImagePhases() && maxStepDeviation(nominal) > 0.05) {
+                    buildProduct(a2, toDoubleGrid(otfWeighted(plusBand(BandSeparation.forPhases(phases)))));
+                    refine();
+                    fitPhasesAndModulation();
+                }
+                q = null;
+                return this;
+            }
+
+            double maxStepDeviation(double[] nominal) {
+                double worst = 0;
+                for (int p = 1; p < nP; p++) {
+                    double step = wrap(phases[p] - phases[0]);
+                    double d = Math.min(Math.abs(wrap(step - wrap(nominal[p]))), Math.abs(wrap(step + wrap(nominal[p]))));
+                    worst = Math.max(worst, d);
+                }
+                return worst;
+            }
+
+            float[] plusBand(BandSeparation sep) {
+                float[] b = new float[2 * n * m];
+                for (int p = 0; p < nP; p++) {
+                    float[] s = spec[angle * nP + p];
+                    float cr = (float) sep.plusRe(p), ci = (float) sep.plusIm(p);
+                    for (int i = 0; i < n * m; i++) {
+                        float re = s[2 * i], im = s[2 * i + 1];
+                        b[2 * i] += cr * re - ci * im;
+                        b[2 * i + 1] += cr * im + ci * re;
+                    }
+                }
+                return b;
+            }
+
+            double plusNoise(BandSeparation sep) {
+                double noise = 0;
+                for (int p = 0; p < nP; p++) noise += (sep.plusRe(p) * sep.plusRe(p) + sep.plusIm(p) * sep.plusIm(p)) * noisePerBin;
+                return noise;
+            }
+
+            void buildProduct(float[] a2, float[] b2) {
+                q = new float[2 * n2 * m2];
+                for (int i = 0; i < n2 * m2; i++) {
+                    float ar = a2[2 * i], ai = a2[2 * i + 1], br = b2[2 * i], bi = b2[2 * i + 1];
+                    q[2 * i] = ar * br + ai * bi;
+                    q[2 * i + 1] = ar * bi - ai * br;
+                }
+            }
+
+            void coarsePeak(double ringMin, double ringMax, List<Double> avoid) {
+                float[] map = q.clone();
+                Fft2D.of(n2, m2).forward(map);
+                double fc = optics.cutoffCyclesPerPx();
+                double lo = settings.minKFraction() * fc, hi = settings.maxKFraction() * fc;
+                if (!Double.isNaN(settings.expectedK())) {
+                    lo = Math.max(lo, settings.expectedK() * (1 - settings.expectedTolerance()));
+                    hi = Math.min(hi, settings.expectedK() * (1 + settings.expectedTolerance()));
+                }
+                if (!Double.isNaN(ringMin)) { lo = ringMin; hi = ringMax; }
+                hi = Math.min(hi, 2 * fc);
+                int best = -1;
+                double bestV = -1;
+                float[] vals = new float[n2 * m2];
+                int nVals = 0;
+                for (int v = 0; v < m2; v++) {
+                    double fy = Fft2D.signedIndex(v, m2) / (double) m;
+                    if (Math.abs(fy) > 0.5) continue;
+                    for (int u = 0; u < n2; u++) {
+                        double fx = Fft2D.signedIndex(u, n2) / (double) n;
+                        if (Math.abs(fx) > 0.5) continue;
+                        double f = Math.hypot(fx, fy);
+                        if (f < lo || f > hi) continue;
+                        if (avoid != null) {
+                            boolean near = false;
+                            for (double d : avoid) if (lineAngleDeg(Math.atan2(fy, fx), d) < 25) near = true;
+                            if (near) continue;
+                        }
+                        int i = 2 * (v * n2 + u);
+                        double val = Math.sqrt(map[i] * map[i] + map[i + 1] * map[i + 1]);
+                        vals[nVals++] = (float) val;
+                        if (val > bestV) { bestV = val; best = v * n2 + u; }
+                    }
+                }
+                if (best < 0)
+                    throw new IllegalArgumentException(String.format(Locale.ROOT,
+                            "no spatial frequency between %.3f and %.3f cycles/px to search for the pattern of angle %d: check NA, emission wavelength and pixel size (%s)",
+                            lo, hi, angle + 1, optics));
+                vals = Arrays.copyOf(vals, nVals);
+                Arrays.sort(vals);
+                double median = vals[nVals / 2];
+                contrast = median > 0 ? bestV / median : 0;
+                int bu = best % n2, bv = best / n2;
+                double su = Fft2D.signedIndex(bu, n2) + parabola(mag(map, bu - 1, bv), bestV, mag(map, bu + 1, bv));
+                double sv = Fft2D.signedIndex(bv, m2) + parabola(mag(map, bu, bv - 1), bestV, mag(map, bu, bv + 1));
+                kx = su / n;
+                ky = sv / m;
+            }
+
+            double mag(float[] map, int u, int v) {
+                int i = 2 * (Fft2D.binOf(v, m2) * n2 + Fft2D.binOf(u, n2));
+                return Math.hypot(map[i], map[i + 1]);
+            }
+
+            /** Refines k by maximising |correlation| with axis-wise parabolas on log magnitude, shrinking the step. */
+            void refine() {
+                double c = Math.log(corrMag(kx, ky) + 1e-30);
+                for (double h : new double[] {0.3, 0.1, 0.03, 0.01}) {
+                    double hx = h / n, hy = h / m;
+                    for (int it = 0; it < 1; it++) {
+                        double l = Math.log(corrMag(kx - hx, ky) + 1e-30), r = Math.log(corrMag(kx + hx, ky) + 1e-30);
+                        double dx = Math.max(-1, Math.min(1, parabola(l, c, r))) * hx;
+                        double d = Math.log(corrMag(kx, ky - hy) + 1e-30), u = Math.log(corrMag(kx, ky + hy) + 1e-30);
+                        double dy = Math.max(-1, Math.min(1, parabola(d, c, u))) * hy;
+                        double cn = Math.log(corrMag(kx + dx, ky + dy) + 1e-30);
+                        if (cn >= c) { kx += dx; ky += dy; c = cn; }
+                        else break;
+                    }
+                }
+            }
+
+            /** |sum over the 2x grid of q(x) exp(-2 pi i k.x)|, x in raw pixels. */
+            double corrMag(double fx, double fy) {
+                float[] exr = new float[n2], exi = new float[n2];
+                for (int j = 0; j < n2; j++) { double ph = -Math.PI * fx * j; exr[j] = (float) Math.cos(ph); exi[j] = (float) Math.sin(ph); }
+                double sr = 0, si = 0;
+                for (int i = 0; i < m2; i++) {
+                    double rr = 0, ri = 0;
+                    int base = 2 * i * n2;
+                    for (int j = 0; j < n2; j++) {
+                        float a = q[base + 2 * j], b = q[base + 2 * j + 1];
+                        rr += a * exr[j] - b * exi[j];
+                        ri += a * exi[j] + b * exr[j];
+                    }
+                    double ph = -2 * Math.PI * fy * i / 2, cr = Math.cos(ph), ci = Math.sin(ph);
+                    sr += rr * cr - ri * ci;
+                    si += rr * ci + ri * cr;
+                }
+                return Math.hypot(sr, si);
+            }
+
+            /**
+             * Phases from each raw image's correlation with the zero-order band moved to k (removing the
+             * zero order of that image first once a separation is known), then the modulation from a
+             * least-squares fit of the separated +1 band against the moved zero-order band.
+             */
+            void fitPhasesAndModulation() {
+                float[] shifted = c0up.clone();
+                float[] exr = new float[n2], exi = new float[n2];
+                for (int j = 0; j < n2; j++) { double ph = Math.PI * kx * j; exr[j] = (float) Math.cos(ph); exi[j] = (float) Math.sin(ph); }
+                for (int i = 0; i < m2; i++) {
+                    double phy = Math.PI * ky * i;
+                    float cyr = (float) Math.cos(phy), cyi = (float) Math.sin(phy);
+                    for (int j = 0; j < n2; j++) {
+                        float cr = exr[j] * cyr - exi[j] * cyi, ci = exr[j] * cyi + exi[j] * cyr;
+                        int t = 2 * (i * n2 + j);
+                        float re = shifted[t], im = shifted[t + 1];
+                        shifted[t] = re * cr - im * ci;
+                        shifted[t + 1] = re * ci + im * cr;
+                    }
+                }
+                Fft2D.of(n2, m2).forward(shifted);
+                // shifted now holds C0(f - k) on the 2x grid; read it back on the raw grid.
+                int nm = n * m;
+                float[] c0k = new float[2 * nm];
+                float[] wk = new float[nm];
+                double fc = optics.cutoffCyclesPerPx();
+                for (int v = 0; v < m; v++)
+                    for (int u = 0; u < n; u++) {
+                        int s = 2 * (Fft2D.binOf(Fft2D.signedIndex(v, m), m2) * n2 + Fft2D.binOf(Fft2D.signedIndex(u, n), n2));
+                        int i = v * n + u;
+                        c0k[2 * i] = shifted[s];
+                        c0k[2 * i + 1] = shifted[s + 1];
+                        double hs = optics.otf(Spectra.frequency(u, n) - kx, Spectra.frequency(v, m) - ky);
+                        double h0 = otf[i];
+                        wk[i] = hs > OTF_MASK && h0 > OTF_MASK ? (float) hs : 0f;
+                    }
+                // Templates of the +1 and -1 bands predicted from the zero order moved by +k and -k.
+                // Fitting both at once per image keeps the -1 band from biasing each image's phase.
+                float[] tp = new float[2 * nm], tm = new float[2 * nm];
+                float[] wt = new float[nm];
+                for (int v = 0; v < m; v++)
+                    for (int u = 0; u < n; u++) {
+                        int i = v * n + u;
+                        double h0 = otf[i];
+                        if (h0 <= OTF_MASK) continue;
+                        double fx = Spectra.frequency(u, n), fy = Spectra.frequency(v, m);
+                        double hm = optics.otf(fx - kx, fy - ky), hp = optics.otf(fx + kx, fy + ky);
+                        double w = 1;
+                        boolean any = false;
+                        if (hm > OTF_MASK) {
+                            tp[2 * i] = (float) (h0 * c0k[2 * i] / hm);
+                            tp[2 * i + 1] = (float) (h0 * c0k[2 * i + 1] / hm);
+                            w *= hm * hm;
+                            any = true;
+                        }
+                        if (hp > OTF_MASK) {
+                            int mi = ((m - v) % m) * n + (n - u) % n; // C0(f + k) = conj(C0(-f - k))
+                            tm[2 * i] = (float) (h0 * c0k[2 * mi] / hp);
+                            tm[2 * i + 1] = (float) (-h0 * c0k[2 * mi + 1] / hp);
+                            w *= hp * hp;
+                            any = true;
+                        }
+                        wt[i] = any ? (float) w : 0f;
+                    }
+                double[] ph = AngleParameters.equidistantPhases(0, nP);
+                float[] zeroOrder = new float[2 * nm];
+                for (int p = 0; p < nP; p++) {
+                    float[] s = spec[angle * nP + p];
+                    for (int i = 0; i < 2 * nm; i++) zeroOrder[i] += s[i] / nP;
+                }
+                for (int iter = 0; iter < 3; iter++) {
+                    for (int p = 0; p < nP; p++) ph[p] = imagePhase(spec[angle * nP + p], zeroOrder, tp, tm, wt);
+                    if (!settings.perImagePhases() || !separable(ph)) ph = equidistantFit(ph);
+                    BandSeparation sep = BandSeparation.forPhases(ph);
+                    java.util.Arrays.fill(zeroOrder, 0f);
+                    for (int p = 0; p < nP; p++) {
+                        float[] s = spec[angle * nP + p];
+                        float z = (float) sep.zero(p);
+                        for (int i = 0; i < 2 * nm; i++) zeroOrder[i] += z * s[i];
+                    }
+                }
+                BandSeparation sep = BandSeparation.forPhases(ph);
+                double nr = 0, ni = 0, den = 0, noise = 0;
+                for (int i = 0; i < nm; i++) {
+                    if (wk[i] == 0) continue;
+                    double br = 0, bi = 0;
+                    for (int p = 0; p < nP; p++) {
+                        float[] s = spec[angle * nP + p];
+                        double cr = sep.plusRe(p), ci = sep.plusIm(p);
+                        br += cr * s[2 * i] - ci * s[2 * i + 1];
+                        bi += cr * s[2 * i + 1] + ci * s[2 * i];
+                    }
+                    double h0 = otf[i], hs = wk[i];
+                    double ar = c0k[2 * i] * h0, ai = c0k[2 * i + 1] * h0;   // model side: H(f) C0(f - k)
+                    br *= hs; bi *= hs;                                    // data side: C+(f) H(f - k)
+                    nr += ar * br + ai * bi;
+                    ni += ar * bi - ai * br;
+                    den += ar * ar + ai * ai;
+                    noise += h0 * h0;
+                }
+                den -= noise * noisePerBin / frame.nPlanes();
+                if (den <= 0) {
+                    modulation = 0.01;
+                } else {
+                    modulation = Math.min(2, Math.max(0.01, 2 * Math.hypot(nr, ni) / den));
+                    double offset = Math.atan2(ni, nr);
+                    for (int p = 0; p < nP; p++) ph[p] += offset;
+                }
+                phases = ph;
+            }
+
+            /**
+             * Phase of one raw image: least-squares fit of (image - zero order) = z P + w M over the
+             * frequencies where the templates exist, with z = (m/2) e^{i phi} and w = (m/2) e^{-i phi}.
+             */
+            double imagePhase(float[] s, float[] zeroOrder, float[] tp, float[] tm, float[] wt) {
+                double app = 0, amm = 0, apmR = 0, apmI = 0, bpR = 0, bpI = 0, bmR = 0, bmI = 0;
+                for (int i = 0; i < wt.length; i++) {
+                    double w = wt[i];
+                    if (w == 0) continue;
+                    double xr = s[2 * i] - zeroOrder[2 * i], xi = s[2 * i + 1] - zeroOrder[2 * i + 1];
+                    double pr = tp[2 * i], pi = tp[2 * i + 1], mr = tm[2 * i], mi = tm[2 * i + 1];
+                    app += w * (pr * pr + pi * pi);
+                    amm += w * (mr * mr + mi * mi);
+                    apmR += w * (pr * mr + pi * mi);   // conj(p) m
+                    apmI += w * (pr * mi - pi * mr);
+                    bpR += w * (pr * xr + pi * xi);    // conj(p) x
+                    bpI += w * (pr * xi - pi * xr);
+                    bmR += w * (mr * xr + mi * xi);    // conj(m) x
+                    bmI += w * (mr * xi - mi * xr);
+                }
+                // Solve [app, apm; conj(apm), amm] [z; w] = [bp; bm].
+                double detR = app * amm - (apmR * apmR + apmI * apmI);
+                double zr, zi, wr, wi;
+                if (app > 0 && amm > 0 && detR > 1e-9 * app * amm) {
+                    zr = (amm * bpR - (apmR * bmR - apmI * bmI)) / detR;
+                    zi = (amm * bpI - (apmR * bmI + apmI * bmR)) / detR;
+                    wr = (app * bmR - (apmR * bpR + apmI * bpI)) / detR;
+                    wi = (app * bmI - (apmR * bpI - apmI * bpR)) / detR;
+                } else {
+                    zr = app > 0 ? bpR / app : 0;
+                    zi = app > 0 ? bpI / app : 0;
+                    wr = amm > 0 ? bmR / amm : 0;
+                    wi = amm > 0 ? bmI / amm : 0;
+                }
+                // z and conj(w) both estimate (m/2) e^{i phi}.
+                return Math.atan2(zi - wi, zr + wr);
+            }
+
+            /** Per-image phases too close together to separate the bands mean a failed fit, not real steps. */
+            boolean separable(double[] ph) {
+                for (int p = 0; p < nP; p++)
+                    for (int r = p + 1; r < nP; r++)
+                        if (Math.abs(wrap(ph[p] - ph[r])) < 0.5) return false;
+                return true;
+            }
+
+            double[] equidistantFit(double[] ph) {
+                // Decide the step direction from the measured steps, then fit one offset.
+                double s1 = 0;
+                for (int p = 1; p < nP; p++) s1 += Math.cos(wrap(ph[p] - ph[0] - 2 * Math.PI * p / nP));
+                double sign = s1 >= 0 ? 1 : -1;
+                double cr = 0, ci = 0;
+                for (int p = 0; p < nP; p++) {
+                    double d = ph[p] - sign * 2 * Math.PI * p / nP;
+                    cr += Math.cos(d);
+                    ci += Math.sin(d);
+                }
+                double p0 = Math.atan2(ci, cr);
+                double[] out = new double[nP];
+                for (int p = 0; p < nP; p++) out[p] = p0 + sign * 2 * Math.PI * p / nP;
+                return out;
+            }
+
+            AngleParameters toParameters() {
+                // Phases were measured relative to the crop's first pixel; report them for raw pixel (0, 0).
+                double shift = 2 * Math.PI * (kx * x0 + ky * y0);
+                double[] p = new double[nP];
+                for (int i = 0; i < nP; i++) p[i] = wrap(phases[i] - shift);
+                return new AngleParameters(kx, ky, p, modulation);
+            }
+        }
+    }
+
+    /** Vertex offset of a parabola through (-1, l), (0, c), (1, r), clamped to +-1. */
+    static double parabola(double l, double c, double r) {
+        double d = l - 2 * c + r;
+        if (d >= 0) return 0;
+        return Math.max(-1, Math.min(1, 0.5 * (l - r) / d));
+    }
+
+    static double wrap(double a) {
+        double t = (a + Math.PI) % (2 * Math.PI);
+        if (t < 0) t += 2 * Math.PI;
+        return t - Math.PI;
     }
 }
