@@ -1,0 +1,289 @@
+package org.lagsim.simulate;
+
+import org.lagsim.optics.Optics;
+
+import java.util.Arrays;
+import java.util.Locale;
+
+/**
+ * Everything the simulator needs to make a raw 2-beam SIM acquisition: field size, optics, pattern
+ * (frequency, directions, phases, modulation), camera (peak photons, read noise, offset, gain),
+ * sample (beads, filaments or both), an optional out-of-focus layer, the time series and the random
+ * seed. Immutable; build with {@link #builder()} or start from a named preset ({@link #preset}).
+ * Lengths in nm, pattern frequency in cycles per raw pixel, angles in degrees.
+ */
+public final class SimulationSettings {
+    /** The kind of in-focus object. */
+    public enum Sample {
+        BEADS, FILAMENTS, MIXED;
+
+        public static Sample parse(String s) {
+            for (Sample v : values()) if (v.name().equalsIgnoreCase(s.trim())) return v;
+            throw new IllegalArgumentException("unknown sample type '" + s + "': use beads, filaments or mixed");
+        }
+    }
+
+    /** Names accepted by {@link #preset(String)}. */
+    public static final String[] PRESETS = {"tirf100x", "water60x", "nyquist"};
+
+    private final int width;
+    private final int height;
+    private final double na;
+    private final double emissionNm;
+    private final double pixelNm;
+    private final double kCyclesPerPx;
+    private final double[] directionsDeg;
+    private final double directionJitterDeg;
+    private final double[][] phases;
+    private final double phaseStepErrorRad;
+    private final double[] modulation;
+    private final double peakPhotons;
+    private final double readNoise;
+    private final double offset;
+    private final double gain;
+    private final double outOfFocusFraction;
+    private final double outOfFocusBlurNm;
+    private final Sample sample;
+    private final double beadDensity;
+    private final double filamentDensity;
+    private final int frames;
+    private final double driftNmPerFrame;
+    private final double bleachPerFrame;
+    private final long seed;
+
+    private SimulationSettings(Builder b) {
+        width = b.width;
+        height = b.height;
+        na = b.na;
+        emissionNm = b.emissionNm;
+        pixelNm = b.pixelNm;
+        kCyclesPerPx = Double.isNaN(b.kCyclesPerPx) ? b.kFractionOfCutoff * 2 * b.na * b.pixelNm / b.emissionNm : b.kCyclesPerPx;
+        directionsDeg = b.directionsDeg.clone();
+        directionJitterDeg = b.directionJitterDeg;
+        phases = b.phases == null ? null : deepClone(b.phases);
+        phaseStepErrorRad = b.phaseStepErrorRad;
+        modulation = b.modulation.length == 1 ? filled(b.modulation[0], directionsDeg.length) : b.modulation.clone();
+        peakPhotons = b.peakPhotons;
+        readNoise = b.readNoise;
+        offset = b.offset;
+        gain = b.gain;
+        outOfFocusFraction = b.outOfFocusFraction;
+        outOfFocusBlurNm = b.outOfFocusBlurNm;
+        sample = b.sample;
+        beadDensity = b.beadDensity;
+        filamentDensity = b.filamentDensity;
+        frames = b.frames;
+        driftNmPerFrame = b.driftNmPerFrame;
+        bleachPerFrame = b.bleachPerFrame;
+        seed = b.seed;
+        validate();
+    }
+
+    private void validate() {
+        check(width >= 16 && height >= 16 && width <= 8192 && height <= 8192,
+                "field " + width + "x" + height + " px is outside 16..8192 px per side");
+        // Optics validates NA, wavelength and pixel size with the user-facing messages.
+        Optics o = optics();
+        check(kCyclesPerPx > 0 && kCyclesPerPx < 0.5,
+                String.format(Locale.ROOT, "pattern frequency %.4f cycles/px is outside (0, 0.5): the camera cannot sample it", kCyclesPerPx));
+        check(kCyclesPerPx < 2 * o.cutoffCyclesPerPx(), "pattern frequency is beyond twice the OTF cutoff: no light would reach the camera");
+        check(directionsDeg.length >= 1 && directionsDeg.length <= 8, "need 1..8 pattern directions, got " + directionsDeg.length);
+        check(directionJitterDeg >= 0 && directionJitterDeg <= 30, "direction jitter " + directionJitterDeg + " deg is outside 0..30");
+        if (phases != null) {
+            check(phases.length == directionsDeg.length, "explicit phases for " + phases.length + " angles, but " + directionsDeg.length + " directions");
+            for (double[] p : phases) check(p.length == 3, "each angle needs exactly 3 phases");
+        }
+        check(phaseStepErrorRad >= 0 && phaseStepErrorRad <= 1, "phase step error " + phaseStepErrorRad + " rad is outside 0..1");
+        check(modulation.length == directionsDeg.length, "give one modulation or one per angle (" + directionsDeg.length + ")");
+        for (double m : modulation) check(m > 0 && m <= 1, "modulation " + m + " is outside (0, 1]");
+        check(peakPhotons >= 1 && peakPhotons <= 1e6, "peak photons " + peakPhotons + " is outside 1..1e6");
+        check(readNoise >= 0 && readNoise <= 100, "read noise " + readNoise + " e- is outside 0..100");
+        check(offset >= 0 && offset <= 10000, "camera offset " + offset + " ADU is outside 0..10000");
+        check(gain > 0 && gain <= 100, "gain " + gain + " ADU/e- is outside (0, 100]");
+        check(outOfFocusFraction >= 0 && outOfFocusFraction <= 100, "out-of-focus fraction " + outOfFocusFraction + " is outside 0..100");
+        check(outOfFocusBlurNm > 0 && outOfFocusBlurNm <= 20000, "out-of-focus blur " + outOfFocusBlurNm + " nm is outside (0, 20000]");
+        check(sample != null, "choose a sample type");
+        check(beadDensity >= 0 && filamentDensity >= 0, "densities must not be negative");
+        check(frames >= 1 && frames <= 10000, "frames " + frames + " is outside 1..10000");
+        check(driftNmPerFrame >= 0 && driftNmPerFrame <= 1000, "drift " + driftNmPerFrame + " nm/frame is outside 0..1000");
+        check(bleachPerFrame >= 0 && bleachPerFrame < 1, "bleaching " + bleachPerFrame + " per frame is outside 0..1");
+    }
+
+    private static void check(boolean ok, String message) {
+        if (!ok) throw new IllegalArgumentException(message);
+    }
+
+    private static double[] filled(double v, int n) {
+        double[] a = new double[n];
+        Arrays.fill(a, v);
+        return a;
+    }
+
+    private static double[][] deepClone(double[][] a) {
+        double[][] c = new double[a.length][];
+        for (int i = 0; i < a.length; i++) c[i] = a[i].clone();
+        return c;
+    }
+
+    public static Builder builder() { return new Builder(); }
+
+    /**
+     * Named presets: {@code tirf100x} (NA 1.49, 525 nm, 65 nm pixels, |k| = 1.04 x cutoff, the
+     * gain 2.04 of thesis Table 2.1), {@code water60x} (NA 1.2, 600 nm, 108 nm pixels, 0.67 x
+     * cutoff), {@code nyquist} (NA 1.49, 515 nm, 86.7 nm pixels, 182 nm period, close to the camera's
+     * Nyquist frequency). The builder can then change size, photons, seed and so on.
+     */
+    public static Builder preset(String name) {
+        String n = name.trim().toLowerCase(Locale.ROOT);
+        if (n.equals("tirf100x")) return builder().optics(1.49, 525, 65).kFractionOfCutoff(1.04);
+        if (n.equals("water60x")) return builder().optics(1.2, 600, 108).kFractionOfCutoff(0.67);
+        if (n.equals("nyquist")) return builder().optics(1.49, 515, 86.7).kCyclesPerPx(86.7 / 182);
+        throw new IllegalArgumentException("unknown preset '" + name + "': use one of " + String.join(", ", PRESETS));
+    }
+
+    public Builder toBuilder() {
+        Builder b = new Builder();
+        b.width = width;
+        b.height = height;
+        b.na = na;
+        b.emissionNm = emissionNm;
+        b.pixelNm = pixelNm;
+        b.kCyclesPerPx = kCyclesPerPx;
+        b.directionsDeg = directionsDeg.clone();
+        b.directionJitterDeg = directionJitterDeg;
+        b.phases = phases == null ? null : deepClone(phases);
+        b.phaseStepErrorRad = phaseStepErrorRad;
+        b.modulation = modulation.clone();
+        b.peakPhotons = peakPhotons;
+        b.readNoise = readNoise;
+        b.offset = offset;
+        b.gain = gain;
+        b.outOfFocusFraction = outOfFocusFraction;
+        b.outOfFocusBlurNm = outOfFocusBlurNm;
+        b.sample = sample;
+        b.beadDensity = beadDensity;
+        b.filamentDensity = filamentDensity;
+        b.frames = frames;
+        b.driftNmPerFrame = driftNmPerFrame;
+        b.bleachPerFrame = bleachPerFrame;
+        b.seed = seed;
+        return b;
+    }
+
+    public Optics optics() { return new Optics(na, emissionNm, pixelNm); }
+
+    public int width() { return width; }
+    public int height() { return height; }
+    public double na() { return na; }
+    public double emissionNm() { return emissionNm; }
+    public double pixelNm() { return pixelNm; }
+    public double kCyclesPerPx() { return kCyclesPerPx; }
+    public int nAngles() { return directionsDeg.length; }
+    public double[] directionsDeg() { return directionsDeg.clone(); }
+    public double directionJitterDeg() { return directionJitterDeg; }
+    /** Explicit phases per angle, or null when they are drawn from the seed. */
+    public double[][] phases() { return phases == null ? null : deepClone(phases); }
+    public double phaseStepErrorRad() { return phaseStepErrorRad; }
+    public double modulation(int angle) { return modulation[angle]; }
+    public double peakPhotons() { return peakPhotons; }
+    public double readNoise() { return readNoise; }
+    public double offset() { return offset; }
+    public double gain() { return gain; }
+    public double outOfFocusFraction() { return outOfFocusFraction; }
+    public double outOfFocusBlurNm() { return outOfFocusBlurNm; }
+    public Sample sample() { return sample; }
+    public double beadDensity() { return beadDensity; }
+    public double filamentDensity() { return filamentDensity; }
+    public int frames() { return frames; }
+    public double driftNmPerFrame() { return driftNmPerFrame; }
+    public double bleachPerFrame() { return bleachPerFrame; }
+    public long seed() { return seed; }
+
+    /** Supersampling of the fine grid the images are formed on, per raw pixel and axis. */
+    public int supersampling() {
+        int n = Math.max(width, height);
+        return n <= 256 ? 4 : n <= 512 ? 3 : 2;
+    }
+
+    @Override
+    public String toString() {
+        Optics o = optics();
+        StringBuilder m = new StringBuilder();
+        for (double v : modulation) m.append(m.length() == 0 ? "" : ", ").append(String.format(Locale.ROOT, "%.2f", v));
+        return String.format(Locale.ROOT,
+                "SimulationSettings[%dx%d px, NA=%.3f, emission=%.1f nm, pixel=%.2f nm, |k|=%.4f cycles/px (%.3f x cutoff, period %.1f nm), "
+                        + "directions=%s deg +-%.1f, phases=%s, phase step error=%.3f rad, modulation=[%s], peak=%.0f photons, read noise=%.2f e-, "
+                        + "offset=%.1f ADU, gain=%.3f ADU/e-, out-of-focus=%.2f x (blur %.0f nm), sample=%s (beads %.3f/um2, filaments %.3f/um2), "
+                        + "frames=%d, drift=%.1f nm/frame, bleaching=%.4f/frame, seed=%d]",
+                width, height, na, emissionNm, pixelNm, kCyclesPerPx, kCyclesPerPx / o.cutoffCyclesPerPx(), pixelNm / kCyclesPerPx,
+                Arrays.toString(directionsDeg), directionJitterDeg, phases == null ? "equidistant, random offset" : Arrays.deepToString(phases),
+                phaseStepErrorRad, m, peakPhotons, readNoise, offset, gain, outOfFocusFraction, outOfFocusBlurNm,
+                sample.name().toLowerCase(Locale.ROOT), beadDensity, filamentDensity, frames, driftNmPerFrame, bleachPerFrame, seed);
+    }
+
+    /** Mutable builder; {@link #build()} validates. Defaults: the tirf100x preset at 256 px. */
+    public static final class Builder {
+        private int width = 256;
+        private int height = 256;
+        private double na = 1.49;
+        private double emissionNm = 525;
+        private double pixelNm = 65;
+        private double kFractionOfCutoff = 1.04;
+        private double kCyclesPerPx = Double.NaN;
+        private double[] directionsDeg = {12, 72, 132};
+        private double directionJitterDeg = 2;
+        private double[][] phases;
+        private double phaseStepErrorRad = 0;
+        private double[] modulation = {0.8};
+        private double peakPhotons = 2000;
+        private double readNoise = 1.5;
+        private double offset = 100;
+        private double gain = 1;
+        private double outOfFocusFraction = 0;
+        private double outOfFocusBlurNm = 800;
+        private Sample sample = Sample.MIXED;
+        private double beadDensity = 0.3;
+        private double filamentDensity = 0.08;
+        private int frames = 1;
+        private double driftNmPerFrame = 0;
+        private double bleachPerFrame = 0;
+        private long seed = 1;
+
+        public Builder size(int w, int h) { width = w; height = h; return this; }
+        public Builder size(int n) { return size(n, n); }
+        public Builder optics(double na, double emissionNm, double pixelNm) {
+            this.na = na;
+            this.emissionNm = emissionNm;
+            this.pixelNm = pixelNm;
+            return this;
+        }
+        /** Pattern frequency as a fraction of the OTF cutoff 2 NA / lambda. */
+        public Builder kFractionOfCutoff(double f) { kFractionOfCutoff = f; kCyclesPerPx = Double.NaN; return this; }
+        public Builder kCyclesPerPx(double k) { kCyclesPerPx = k; return this; }
+        /** Nominal pattern directions; each gets a random offset of up to +-jitter from the seed. */
+        public Builder directionsDeg(double... d) { directionsDeg = d.clone(); return this; }
+        public Builder directionJitterDeg(double j) { directionJitterDeg = j; return this; }
+        /** Exact directions: no random offset. */
+        public Builder exactDirectionsDeg(double... d) { directionsDeg = d.clone(); directionJitterDeg = 0; return this; }
+        /** Explicit phases (rad) per angle, 3 each; null draws equidistant phases with a random offset. */
+        public Builder phases(double[][] p) { phases = p == null ? null : deepClone(p); return this; }
+        /** Each drawn phase deviates from the equidistant step by a uniform error of up to +-e rad. */
+        public Builder phaseStepErrorRad(double e) { phaseStepErrorRad = e; return this; }
+        public Builder modulation(double... m) { modulation = m.clone(); return this; }
+        public Builder peakPhotons(double p) { peakPhotons = p; return this; }
+        public Builder readNoise(double e) { readNoise = e; return this; }
+        public Builder offset(double adu) { offset = adu; return this; }
+        public Builder gain(double aduPerElectron) { gain = aduPerElectron; return this; }
+        /** Out-of-focus light as a multiple of the in-focus light, and the defocus blur (Gaussian sigma). */
+        public Builder outOfFocus(double fraction, double blurNm) { outOfFocusFraction = fraction; outOfFocusBlurNm = blurNm; return this; }
+        public Builder outOfFocus(double fraction) { outOfFocusFraction = fraction; return this; }
+        public Builder sample(Sample s) { sample = s; return this; }
+        /** Beads and filaments per square micrometre. */
+        public Builder densities(double beadsPerUm2, double filamentsPerUm2) { beadDensity = beadsPerUm2; filamentDensity = filamentsPerUm2; return this; }
+        public Builder frames(int n) { frames = n; return this; }
+        public Builder drift(double nmPerFrame) { driftNmPerFrame = nmPerFrame; return this; }
+        public Builder bleaching(double fractionPerFrame) { bleachPerFrame = fractionPerFrame; return this; }
+        public Builder seed(long s) { seed = s; return this; }
+        public SimulationSettings build() { return new SimulationSettings(this); }
+    }
+}
