@@ -1,0 +1,150 @@
+package org.lagsim.fpb;
+
+/**
+ * A stack of packed ARGB slices (0xAARRGGBB, one int per pixel, row-major, top row first), the form in
+ * which the exporter receives display-ready data and in which atlases are decoded again.
+ */
+public final class RgbVolume {
+
+    private final int width;
+    private final int height;
+    private final int[][] slices;
+
+    /** Wraps the given slices without copying; each must hold width*height pixels. */
+    public RgbVolume(int width, int height, int[][] slices) {
+        if (width < 1 || height < 1 || slices == null || slices.length < 1) {
+            throw new IllegalArgumentException("A volume needs at least one slice of at least 1 x 1 pixels.");
+        }
+        for (int z = 0; z < slices.length; z++) {
+            if (slices[z] == null || slices[z].length != width * height) {
+                throw new IllegalArgumentException("Slice " + z + " does not hold " + width + " x " + height + " pixels.");
+            }
+        }
+        this.width = width;
+        this.height = height;
+        this.slices = slices;
+    }
+
+    /** A black, fully transparent volume. */
+    public static RgbVolume blank(int width, int height, int depth) {
+        int[][] s = new int[depth][width * height];
+        return new RgbVolume(width, height, s);
+    }
+
+    public int width() { return width; }
+    public int height() { return height; }
+    public int depth() { return slices.length; }
+
+    /** The live pixel array of slice {@code z} (0-based). */
+    public int[] slice(int z) { return slices[z]; }
+
+    public int get(int x, int y, int z) { return slices[z][y * width + x]; }
+
+    /**
+     * Copies this volume into the centre of a canvas of the given size, black and transparent elsewhere.
+     * The viewer stretches a whole power-of-two tile over its box, so padding first keeps the aspect.
+     */
+    public RgbVolume padTo(int canvasWidth, int canvasHeight) {
+        if (canvasWidth < width || canvasHeight < height) {
+            throw new IllegalArgumentException("Canvas " + canvasWidth + " x " + canvasHeight
+                + " is smaller than the slices (" + width + " x " + height + ").");
+        }
+        int x0 = (canvasWidth - width) / 2;
+        int y0 = (canvasHeight - height) / 2;
+        int[][] out = new int[slices.length][];
+        for (int z = 0; z < slices.length; z++) {
+            int[] dst = new int[canvasWidth * canvasHeight];
+            for (int y = 0; y < height; y++) {
+                System.arraycopy(slices[z], y * width, dst, (y + y0) * canvasWidth + x0, width);
+            }
+            out[z] = dst;
+        }
+        return new RgbVolume(canvasWidth, canvasHeight, out);
+    }
+
+    /** The region of {@code w} x {@code h} pixels at (x0, y0) of every slice. */
+    public RgbVolume crop(int x0, int y0, int w, int h) {
+        if (x0 < 0 || y0 < 0 || x0 + w > width || y0 + h > height) {
+            throw new IllegalArgumentException("Crop " + w + " x " + h + " at " + x0 + "," + y0
+                + " leaves the " + width + " x " + height + " slices.");
+        }
+        int[][] out = new int[slices.length][w * h];
+        for (int z = 0; z < slices.length; z++) {
+            for (int y = 0; y < h; y++) {
+                System.arraycopy(slices[z], (y + y0) * width + x0, out[z], y * w, w);
+            }
+        }
+        return new RgbVolume(w, h, out);
+    }
+
+    /**
+     * Linear interpolation along Z to {@code newDepth} slices, sampling slice centres so that the first and
+     * last slices map onto each other; colour channels and alpha are interpolated separately.
+     */
+    public RgbVolume resampleDepth(int newDepth) {
+        if (newDepth < 1) {
+            throw new IllegalArgumentException("Depth must be at least 1, got " + newDepth + ".");
+        }
+        int n = slices.length;
+        if (newDepth == n) {
+            return this;
+        }
+        int[][] out = new int[newDepth][];
+        double scale = (double) n / newDepth;
+        for (int k = 0; k < newDepth; k++) {
+            double z = Math.max(0, Math.min(n - 1, (k + 0.5) * scale - 0.5));
+            int z0 = (int) Math.floor(z);
+            int z1 = Math.min(n - 1, z0 + 1);
+            double f = z - z0;
+            out[k] = f < 1e-9 ? slices[z0].clone() : blend(slices[z0], slices[z1], f);
+        }
+        return new RgbVolume(width, height, out);
+    }
+
+    private static int[] blend(int[] a, int[] b, double f) {
+        int[] out = new int[a.length];
+        int w1 = (int) Math.round(f * 256);
+        int w0 = 256 - w1;
+        for (int i = 0; i < a.length; i++) {
+            int p = a[i];
+            int q = b[i];
+            int r = 0;
+            for (int shift = 0; shift < 32; shift += 8) {
+                int c = (((p >>> shift) & 0xff) * w0 + ((q >>> shift) & 0xff) * w1 + 128) >> 8;
+                r |= c << shift;
+            }
+            out[i] = r;
+        }
+        return out;
+    }
+
+    /** A copy whose alpha is the brightest of R, G and B, so dark voxels turn transparent in the alpha composite. */
+    public RgbVolume withBrightestAsAlpha() {
+        int[][] out = new int[slices.length][];
+        for (int z = 0; z < slices.length; z++) {
+            int[] src = slices[z];
+            int[] dst = new int[src.length];
+            for (int i = 0; i < src.length; i++) {
+                int p = src[i];
+                int a = Math.max((p >>> 16) & 0xff, Math.max((p >>> 8) & 0xff, p & 0xff));
+                dst[i] = (a << 24) | (p & 0xffffff);
+            }
+            out[z] = dst;
+        }
+        return new RgbVolume(width, height, out);
+    }
+
+    /** A copy with every alpha byte set to 255. */
+    public RgbVolume opaque() {
+        int[][] out = new int[slices.length][];
+        for (int z = 0; z < slices.length; z++) {
+            int[] src = slices[z];
+            int[] dst = new int[src.length];
+            for (int i = 0; i < src.length; i++) {
+                dst[i] = 0xff000000 | src[i];
+            }
+            out[z] = dst;
+        }
+        return new RgbVolume(width, height, out);
+    }
+}

@@ -1,0 +1,29 @@
+package org.lagsim.fpb;
+
+/** Which viewer the exported index.html starts: the bundled WebGL renderer or FPBioimage v4 from an address. */
+public enum ViewerChoice {
+    BUNDLED("Bundled viewer (works offline)"),
+    FPBIOIMAGE("FPBioimage v4 (online)");
+
+    private final String label;
+
+    ViewerChoice(String label) {
+        this.label = label;
+    }
+
+    public String label() { return label; }
+
+    public static String[] labels() {
+        return new String[] {BUNDLED.label, FPBIOIMAGE.label};
+    }
+
+    /** Accepts the label or its first word, case-insensitively. */
+    public static ViewerChoice fromLabel(String text) {
+        for (ViewerChoice v : values()) {
+            if (Choices.matches(text, v.label)) {
+                return v;
+            }
+        }
+        throw new IllegalArgumentException("Unknown viewer '" + text + "': use one of " + String.join(", ", labels()) + ".");
+    }
+}
