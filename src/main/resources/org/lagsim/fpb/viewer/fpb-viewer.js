@@ -329,26 +329,44 @@
     }
     return {p: p, u: u};
   }
-  var volProg, boxProg;
-  try {
-    volProg = program(VS_QUAD, FS_VOLUME);
-    boxProg = program(VS_BOX, FS_BOX);
-  } catch (e) {
-    showStatus('The viewer could not start its renderer (' + e.message + ').', true);
-    return;
-  }
-  var quadBuf = gl.createBuffer();
-  gl.bindBuffer(gl.ARRAY_BUFFER, quadBuf);
-  gl.bufferData(gl.ARRAY_BUFFER, new Float32Array([-1, -1, 3, -1, -1, 3]), gl.STATIC_DRAW);
+  var volProg, boxProg, quadBuf, boxBuf;
   var edges = [];
   [[-1, -1], [-1, 1], [1, -1], [1, 1]].forEach(function (a) {
     edges.push(-1, a[0], a[1], 1, a[0], a[1]);
     edges.push(a[0], -1, a[1], a[0], 1, a[1]);
     edges.push(a[0], a[1], -1, a[0], a[1], 1);
   });
-  var boxBuf = gl.createBuffer();
-  gl.bindBuffer(gl.ARRAY_BUFFER, boxBuf);
-  gl.bufferData(gl.ARRAY_BUFFER, new Float32Array(edges), gl.STATIC_DRAW);
+  function initGL() {
+    try {
+      volProg = program(VS_QUAD, FS_VOLUME);
+      boxProg = program(VS_BOX, FS_BOX);
+    } catch (e) {
+      if (!gl.isContextLost()) {
+        showStatus('The viewer could not start its renderer (' + e.message + ').', true);
+      }
+      return false;
+    }
+    quadBuf = gl.createBuffer();
+    gl.bindBuffer(gl.ARRAY_BUFFER, quadBuf);
+    gl.bufferData(gl.ARRAY_BUFFER, new Float32Array([-1, -1, 3, -1, -1, 3]), gl.STATIC_DRAW);
+    boxBuf = gl.createBuffer();
+    gl.bindBuffer(gl.ARRAY_BUFFER, boxBuf);
+    gl.bufferData(gl.ARRAY_BUFFER, new Float32Array(edges), gl.STATIC_DRAW);
+    return true;
+  }
+  // A GPU process restart (common with software GL) loses the context; rebuild everything on restore.
+  var glReady = false;
+  var atlasImages = null;
+  canvas.addEventListener('webglcontextlost', function (e) {
+    e.preventDefault();
+    glReady = false;
+    loaded = false;
+  });
+  canvas.addEventListener('webglcontextrestored', function () {
+    glReady = initGL();
+    if (glReady && atlasImages) { upload(atlasImages); }
+  });
+  glReady = !gl.isContextLost() && initGL();
 
   // ---- atlases ----
   var atlasTex = null;
@@ -386,7 +404,10 @@
           images[k] = img;
           done++;
           showStatus('Loading ' + done + ' / 8 atlases...');
-          if (done === 8 && !failed) { upload(images); }
+          if (done === 8 && !failed) {
+            atlasImages = images;
+            if (glReady) { upload(images); }
+          }
         };
         img.onerror = function () {
           failed = true;
@@ -398,6 +419,7 @@
   }
 
   function upload(images) {
+    if (gl.isContextLost()) { return; }
     var w = images[0].naturalWidth, h = images[0].naturalHeight;
     for (var i = 1; i < 8; i++) {
       if (images[i].naturalWidth !== w || images[i].naturalHeight !== h) {
@@ -449,7 +471,7 @@
     gl.viewport(0, 0, width, height);
     gl.clearColor(0, 0, 0, 1);
     gl.clear(gl.COLOR_BUFFER_BIT);
-    if (!loaded) { return; }
+    if (!loaded || gl.isContextLost()) { return; }
     var q = QUALITIES[state.quality];
     var rot = qmat(state.q);
     var aspect = width / height;

@@ -1,0 +1,136 @@
+package org.lagsim.fpb;
+
+import com.sun.net.httpserver.HttpServer;
+import org.junit.jupiter.api.AfterAll;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.Assumptions;
+
+import javax.imageio.ImageIO;
+import java.awt.image.BufferedImage;
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.nio.file.Paths;
+import java.util.Base64;
+
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+/**
+ * Opens an exported folder in headless Chromium and checks where a bright marker in the top-left front
+ * corner of the volume lands on screen. Screenshots stay in the build folder (fpb-browser/) for looking at.
+ */
+class BrowserViewerTest {
+
+    private static final int SIZE = 320;
+    private static Path chromium;
+    private static Path work;
+    private static HttpServer server;
+    private static String base;
+
+    @BeforeAll
+    static void exportAndServe() throws IOException {
+        chromium = HeadlessChromium.find();
+        Assumptions.assumeTrue(chromium != null, "Skipping the viewer test: no Chromium found (install the Debian package "
+            + "'chromium', or point -Dlagsim.chromium or $CHROMIUM at a Chrome binary).");
+        work = Paths.get(System.getProperty("lagsim.buildDir", "target"), "fpb-browser").toAbsolutePath();
+        if (!work.isAbsolute() || !Files.exists(work.getParent())) {
+            work = Files.createTempDirectory("fpb-browser");
+        }
+        Files.createDirectories(work);
+        // 64 x 40 x 24 voxels: non-square slices, so padding and aspect are exercised too.
+        int w = 64, h = 40, n = 24;
+        RgbVolume v = RgbVolume.blank(w, h, n);
+        for (int z = 0; z < n; z++) {
+            for (int y = 0; y < h; y++) {
+                for (int x = 0; x < w; x++) {
+                    int p = 0;
+                    if (x < 12 && y < 10 && z < 6) {
+                        p = 0xffff00;
+                    } else if (Math.abs(x - 40) < 8 && Math.abs(y - 26) < 8 && Math.abs(z - 14) < 6) {
+                        p = 0x2040a0;
+                    }
+                    v.slice(z)[y * w + x] = 0xff000000 | p;
+                }
+            }
+        }
+        FpbExporter.export(v, new double[] {1, 1, 1},
+            FpbSettings.builder().name("marker").outputFolder(work.toString()).overwrite(true).build());
+        server = HeadlessChromium.serve(work);
+        base = "http://127.0.0.1:" + server.getAddress().getPort() + "/marker/index.html";
+    }
+
+    @AfterAll
+    static void stop() {
+        if (server != null) {
+            server.stop(0);
+        }
+    }
+
+    @Test
+    void maximumIntensityShowsTheMarkerTopLeft() throws IOException {
+        assertMarker("?ui=0&box=0&mode=mip", "", -1, -1, "mip");
+    }
+
+    @Test
+    void compositeShowsTheMarkerTopLeft() throws IOException {
+        assertMarker("?ui=0&box=0&mode=composite", "", -1, -1, "composite");
+    }
+
+    @Test
+    void bookmarkWith180DegreeRollMovesTheMarkerToTheOppositeQuadrant() throws IOException {
+        String b = bookmark("{\"v\":1,\"q\":[0,0,1,0],\"mode\":\"mip\",\"box\":false,\"note\":\"rolled ~ 180? yes!\"}");
+        assertMarker("?ui=0", "#b=" + b, 1, 1, "bookmark-roll");
+    }
+
+    @Test
+    void bookmarkWith180DegreeYawMirrorsTheMarkerLeftToRight() throws IOException {
+        String b = bookmark("{\"v\":1,\"q\":[0,1,0,0],\"mode\":\"composite\",\"box\":false}");
+        assertMarker("?ui=0", "#b=" + b, 1, -1, "bookmark-yaw");
+    }
+
+    private static String bookmark(String json) {
+        String b = Base64.getUrlEncoder().withoutPadding().encodeToString(json.getBytes(StandardCharsets.UTF_8));
+        assertFalse(b.contains("+") || b.contains("/"), b);
+        return b;
+    }
+
+    /** sx, sy: -1 for left/top, +1 for right/bottom of the screenshot centre. */
+    private static void assertMarker(String query, String hash, int sx, int sy, String label) throws IOException {
+        BufferedImage img = null;
+        double[] c = null;
+        // Software GL occasionally loses its first context; one retry keeps the test from flaking.
+        for (int attempt = 0; attempt < 2 && c == null; attempt++) {
+            img = HeadlessChromium.screenshot(chromium, base + query + hash, SIZE, SIZE, work);
+            ImageIO.write(img, "png", work.resolve(label + ".png").toFile());
+            c = markerCentroid(img);
+        }
+        assertTrue(c != null, "no marker pixels in " + work.resolve(label + ".png"));
+        double cx = img.getWidth() / 2.0, cy = img.getHeight() / 2.0;
+        String where = String.format("%s: marker centroid at (%.0f, %.0f), %d pixels, screen centre (%.0f, %.0f)",
+            label, c[0], c[1], (int) c[2], cx, cy);
+        assertTrue(sx < 0 ? c[0] < cx - SIZE / 8.0 : c[0] > cx + SIZE / 8.0, where);
+        assertTrue(sy < 0 ? c[1] < cy - SIZE / 8.0 : c[1] > cy + SIZE / 8.0, where);
+        assertTrue(c[2] > 100, where);
+    }
+
+    /** Centroid and count of yellow pixels (the blue blob and the black background are not). */
+    private static double[] markerCentroid(BufferedImage img) {
+        double sx = 0, sy = 0;
+        int count = 0;
+        for (int y = 0; y < img.getHeight(); y++) {
+            for (int x = 0; x < img.getWidth(); x++) {
+                int p = img.getRGB(x, y);
+                int r = (p >> 16) & 0xff, g = (p >> 8) & 0xff, b = p & 0xff;
+                if (r > 150 && g > 150 && b < 100) {
+                    sx += x;
+                    sy += y;
+                    count++;
+                }
+            }
+        }
+        return count < 20 ? null : new double[] {sx / count, sy / count, count};
+    }
+}
