@@ -27,6 +27,8 @@ import java.util.stream.IntStream;
  */
 public final class IlluminationEstimator {
     private static final double OTF_MASK = 0.02;
+    /** Measured steps within this of equidistant (rad) are taken as equidistant. */
+    private static final double EQUIDISTANT_TOLERANCE = 0.2;
 
     private IlluminationEstimator() {}
 
@@ -188,9 +190,17 @@ public final class IlluminationEstimator {
             if (nA < 2) return;
             double[] mags = new double[nA];
             for (int a = 0; a < nA; a++) mags[a] = res[a].kMag();
-            double[] sorted = mags.clone();
-            Arrays.sort(sorted);
-            double median = sorted[nA / 2];
+            // Reference |k|: the mean of the largest group of angles that agree within 4 %, ties broken by peak contrast.
+            double median = mags[0];
+            int bestGroup = -1;
+            double bestContrast = -1;
+            for (int a = 0; a < nA; a++) {
+                int group = 0;
+                double sum = 0, con = 0;
+                for (int b = 0; b < nA; b++)
+                    if (Math.abs(mags[b] - mags[a]) <= 0.04 * mags[a]) { group++; sum += mags[b]; con += res[b].contrast; }
+                if (group > bestGroup || (group == bestGroup && con > bestContrast)) { bestGroup = group; bestContrast = con; median = sum / group; }
+            }
             for (int a = 0; a < nA; a++) {
                 boolean badMag = Math.abs(mags[a] - median) > 0.04 * median;
                 boolean badDir = false;
@@ -234,10 +244,13 @@ public final class IlluminationEstimator {
                 buildProduct(a2, toDoubleGrid(otfWeighted(plus)));
                 refine();
                 fitPhasesAndModulation();
-                // With the real phases the band separates cleanly: refine k once more on it.
-                if (settings.perImagePhases() && maxStepDeviation(nominal) > 0.05) {
+                // With the fitted phases the band separates cleanly (no leakage of the other bands): refine k once more on it.
+                {
+                    double kx1 = kx, ky1 = ky;
                     buildProduct(a2, toDoubleGrid(otfWeighted(plusBand(BandSeparation.forPhases(phases)))));
                     refine();
+                    // A refinement that wanders off by more than half a bin found a neighbouring ripple, not the peak.
+                    if (Math.hypot((kx - kx1) * n, (ky - ky1) * m) > 0.5) { kx = kx1; ky = ky1; }
                     fitPhasesAndModulation();
                 }
                 q = null;
@@ -294,10 +307,14 @@ public final class IlluminationEstimator {
                 }
                 if (!Double.isNaN(ringMin)) { lo = ringMin; hi = ringMax; }
                 hi = Math.min(hi, 2 * fc);
-                int best = -1;
-                double bestV = -1;
-                float[] vals = new float[n2 * m2];
-                int nVals = 0;
+                // Each candidate is judged against the mean of its own ring |k|: the leakage of the zero
+                // order and the object's own spectrum raise the map smoothly towards small |k|, which a
+                // plain maximum would follow; a pattern peak stands out from its ring.
+                int rings = (int) Math.ceil(hi * Math.max(n, m)) + 2;
+                double[] ringSum = new double[rings];
+                int[] ringCount = new int[rings];
+                float[] mag = new float[n2 * m2];
+                boolean[] inside = new boolean[n2 * m2];
                 for (int v = 0; v < m2; v++) {
                     double fy = Fft2D.signedIndex(v, m2) / (double) m;
                     if (Math.abs(fy) > 0.5) continue;
@@ -306,33 +323,44 @@ public final class IlluminationEstimator {
                         if (Math.abs(fx) > 0.5) continue;
                         double f = Math.hypot(fx, fy);
                         if (f < lo || f > hi) continue;
+                        int i = v * n2 + u;
+                        mag[i] = (float) Math.sqrt(map[2 * i] * map[2 * i] + map[2 * i + 1] * map[2 * i + 1]);
+                        int r = (int) Math.round(f * Math.max(n, m));
+                        ringSum[r] += mag[i];
+                        ringCount[r]++;
                         if (avoid != null) {
                             boolean near = false;
                             for (double d : avoid) if (lineAngleDeg(Math.atan2(fy, fx), d) < 25) near = true;
                             if (near) continue;
                         }
-                        int i = 2 * (v * n2 + u);
-                        double val = Math.sqrt(map[i] * map[i] + map[i + 1] * map[i + 1]);
-                        vals[nVals++] = (float) val;
-                        if (val > bestV) { bestV = val; best = v * n2 + u; }
+                        inside[i] = true;
                     }
                 }
+                int best = -1;
+                double bestV = -1, bestScore = -1;
+                for (int v = 0; v < m2; v++)
+                    for (int u = 0; u < n2; u++) {
+                        int i = v * n2 + u;
+                        if (!inside[i]) continue;
+                        double fx = Fft2D.signedIndex(u, n2) / (double) n, fy = Fft2D.signedIndex(v, m2) / (double) m;
+                        int r = (int) Math.round(Math.hypot(fx, fy) * Math.max(n, m));
+                        double ringMean = ringSum[r] / Math.max(1, ringCount[r]);
+                        double score = ringMean > 0 ? mag[i] / ringMean : 0;
+                        if (score > bestScore) { bestScore = score; bestV = mag[i]; best = i; }
+                    }
                 if (best < 0)
                     throw new IllegalArgumentException(String.format(Locale.ROOT,
                             "no spatial frequency between %.3f and %.3f cycles/px to search for the pattern of angle %d: check NA, emission wavelength and pixel size (%s)",
                             lo, hi, angle + 1, optics));
-                vals = Arrays.copyOf(vals, nVals);
-                Arrays.sort(vals);
-                double median = vals[nVals / 2];
-                contrast = median > 0 ? bestV / median : 0;
+                contrast = bestScore;
                 int bu = best % n2, bv = best / n2;
-                double su = Fft2D.signedIndex(bu, n2) + parabola(mag(map, bu - 1, bv), bestV, mag(map, bu + 1, bv));
-                double sv = Fft2D.signedIndex(bv, m2) + parabola(mag(map, bu, bv - 1), bestV, mag(map, bu, bv + 1));
+                double su = Fft2D.signedIndex(bu, n2) + parabola(magAt(map, bu - 1, bv), bestV, magAt(map, bu + 1, bv));
+                double sv = Fft2D.signedIndex(bv, m2) + parabola(magAt(map, bu, bv - 1), bestV, magAt(map, bu, bv + 1));
                 kx = su / n;
                 ky = sv / m;
             }
 
-            double mag(float[] map, int u, int v) {
+            double magAt(float[] map, int u, int v) {
                 int i = 2 * (Fft2D.binOf(v, m2) * n2 + Fft2D.binOf(u, n2));
                 return Math.hypot(map[i], map[i + 1]);
             }
@@ -446,7 +474,10 @@ public final class IlluminationEstimator {
                 }
                 for (int iter = 0; iter < 3; iter++) {
                     for (int p = 0; p < nP; p++) ph[p] = imagePhase(spec[angle * nP + p], zeroOrder, tp, tm, wt);
-                    if (!settings.perImagePhases() || !separable(ph)) ph = equidistantFit(ph);
+                    // Per-image phases only when the steps really differ from equidistant: otherwise the
+                    // equidistant fit, which pools all images of the angle, is the more precise estimate.
+                    double[] eq = equidistantFit(ph);
+                    if (!settings.perImagePhases() || !separable(ph) || maxDeviation(ph, eq) < EQUIDISTANT_TOLERANCE) ph = eq;
                     BandSeparation sep = BandSeparation.forPhases(ph);
                     java.util.Arrays.fill(zeroOrder, 0f);
                     for (int p = 0; p < nP; p++) {
@@ -521,6 +552,12 @@ public final class IlluminationEstimator {
                 }
                 // z and conj(w) both estimate (m/2) e^{i phi}.
                 return Math.atan2(zi - wi, zr + wr);
+            }
+
+            double maxDeviation(double[] a, double[] b) {
+                double d = 0;
+                for (int p = 0; p < a.length; p++) d = Math.max(d, Math.abs(wrap(a[p] - b[p])));
+                return d;
             }
 
             /** Per-image phases too close together to separate the bands mean a failed fit, not real steps. */
