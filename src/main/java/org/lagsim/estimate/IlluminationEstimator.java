@@ -28,7 +28,7 @@ import java.util.stream.IntStream;
 public final class IlluminationEstimator {
     private static final double OTF_MASK = 0.02;
     /** Measured steps within this of equidistant (rad) are taken as equidistant. */
-    private static final double EQUIDISTANT_TOLERANCE = 0.2;
+    private static final double EQUIDISTANT_TOLERANCE = 0.1;
 
     private IlluminationEstimator() {}
 
