@@ -43,11 +43,15 @@ public final class RgbVolume {
     /**
      * Copies this volume into the centre of a canvas of the given size, black and transparent elsewhere.
      * The viewer stretches a whole power-of-two tile over its box, so padding first keeps the aspect.
+     * Returns this volume itself when it already has the canvas size.
      */
     public RgbVolume padTo(int canvasWidth, int canvasHeight) {
         if (canvasWidth < width || canvasHeight < height) {
             throw new IllegalArgumentException("Canvas " + canvasWidth + " x " + canvasHeight
                 + " is smaller than the slices (" + width + " x " + height + ").");
+        }
+        if (canvasWidth == width && canvasHeight == height) {
+            return this;
         }
         int x0 = (canvasWidth - width) / 2;
         int y0 = (canvasHeight - height) / 2;
@@ -128,20 +132,6 @@ public final class RgbVolume {
                 int p = src[i];
                 int a = Math.max((p >>> 16) & 0xff, Math.max((p >>> 8) & 0xff, p & 0xff));
                 dst[i] = (a << 24) | (p & 0xffffff);
-            }
-            out[z] = dst;
-        }
-        return new RgbVolume(width, height, out);
-    }
-
-    /** A copy with every alpha byte set to 255. */
-    public RgbVolume opaque() {
-        int[][] out = new int[slices.length][];
-        for (int z = 0; z < slices.length; z++) {
-            int[] src = slices[z];
-            int[] dst = new int[src.length];
-            for (int i = 0; i < src.length; i++) {
-                dst[i] = 0xff000000 | src[i];
             }
             out[z] = dst;
         }

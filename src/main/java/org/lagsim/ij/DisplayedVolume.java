@@ -76,9 +76,12 @@ public final class DisplayedVolume {
                 cp.setInterpolationMethod(ImageProcessor.BILINEAR);
                 rgb = (int[]) cp.resize(size[0], size[1], true).getPixels();
             }
+            for (int i = 0; i < rgb.length; i++) {
+                rgb[i] |= 0xff000000;
+            }
             slices[z - 1] = rgb;
         }
-        RgbVolume v = new RgbVolume(size[0], size[1], slices).resampleDepth(size[2]).opaque();
+        RgbVolume v = new RgbVolume(size[0], size[1], slices).resampleDepth(size[2]);
         Calibration cal = imp.getCalibration();
         double[] voxel = {
             positive(cal.pixelWidth) * w / size[0],
