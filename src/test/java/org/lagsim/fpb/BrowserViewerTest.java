@@ -58,6 +58,20 @@ class BrowserViewerTest {
         }
         FpbExporter.export(v, new double[] {1, 1, 1},
             FpbSettings.builder().name("marker").outputFolder(work.toString()).overwrite(true).build());
+        // A page that drives the viewer's own screenshot and bookmark functions and reports into the DOM.
+        Path folder = work.resolve("marker");
+        String page = new String(Files.readAllBytes(folder.resolve("index.html")), StandardCharsets.UTF_8)
+            .replace("</body>", "<script>\n"
+                + "var poll = setInterval(function () {\n"
+                + "  if (!window.fpbViewer || !fpbViewer.isReady()) { return; }\n"
+                + "  clearInterval(poll);\n"
+                + "  fpbViewer.state.box = false;\n"
+                + "  document.body.setAttribute('data-shot', fpbViewer.screenshot(960, 720));\n"
+                + "  fpbViewer.state.q = [0, 0, 1, 0];\n"
+                + "  fpbViewer.state.note = 'a>b? ~~~ >>>';\n"
+                + "  document.body.setAttribute('data-bookmark', fpbViewer.bookmarkUrl());\n"
+                + "}, 50);\n</script>\n</body>");
+        Files.write(folder.resolve("selftest.html"), page.getBytes(StandardCharsets.UTF_8));
         server = HeadlessChromium.serve(work);
         base = "http://127.0.0.1:" + server.getAddress().getPort() + "/marker/index.html";
     }
@@ -89,6 +103,27 @@ class BrowserViewerTest {
     void bookmarkWith180DegreeYawMirrorsTheMarkerLeftToRight() throws IOException {
         String b = bookmark("{\"v\":1,\"q\":[0,1,0,0],\"mode\":\"composite\",\"box\":false}");
         assertMarker("?ui=0", "#b=" + b, 1, -1, "bookmark-yaw");
+    }
+
+    @Test
+    void screenshotIsRenderedAtTheRequestedSizeAndTheViewersOwnBookmarkRestoresTheView() throws IOException {
+        String dom = HeadlessChromium.dumpDom(chromium, base.replace("index.html", "selftest.html") + "?ui=0&mode=mip",
+            SIZE, SIZE, work);
+        java.util.regex.Matcher shot = java.util.regex.Pattern.compile("data-shot=\"data:image/png;base64,([^\"]+)\"").matcher(dom);
+        assertTrue(shot.find(), "the page reported no screenshot; DOM: " + dom.substring(0, Math.min(2000, dom.length())));
+        BufferedImage img = ImageIO.read(new java.io.ByteArrayInputStream(Base64.getDecoder().decode(shot.group(1))));
+        ImageIO.write(img, "png", work.resolve("screenshot-960x720.png").toFile());
+        assertTrue(img.getWidth() == 960 && img.getHeight() == 720, "screenshot is " + img.getWidth() + "x" + img.getHeight());
+        double[] c = markerCentroid(img);
+        assertTrue(c != null && c[0] < 480 - 60 && c[1] < 360 - 45, "marker not top-left in the large screenshot");
+
+        java.util.regex.Matcher link = java.util.regex.Pattern.compile("data-bookmark=\"([^\"]+)\"").matcher(dom);
+        assertTrue(link.find(), "the page reported no bookmark link");
+        String url = link.group(1).replace("&amp;", "&");
+        String hash = url.substring(url.indexOf('#'));
+        assertTrue(hash.startsWith("#b=") && hash.matches("#b=[A-Za-z0-9_-]+"), "bookmark is not base64url: " + hash);
+        // The viewer's own link, opened without the selftest page, shows the rolled view.
+        assertMarker("?ui=0&box=0&mode=mip", hash, 1, 1, "own-bookmark");
     }
 
     private static String bookmark(String json) {

@@ -73,16 +73,32 @@ public final class HeadlessChromium {
 
     /** Loads {@code url} in a fresh headless profile and returns the screenshot. */
     public static BufferedImage screenshot(Path chromium, String url, int width, int height, Path work) throws IOException {
-        Path profile = Files.createTempDirectory(work, "profile");
         Path shot = work.resolve("shot-" + System.nanoTime() + ".png");
+        run(chromium, url, width, height, work, "--screenshot=" + shot);
+        File f = shot.toFile();
+        if (!f.isFile()) {
+            throw new IOException("Chromium wrote no screenshot for " + url + "; see " + work.resolve("chromium.log"));
+        }
+        BufferedImage img = ImageIO.read(f);
+        Files.delete(shot);
+        return img;
+    }
+
+    /** Loads {@code url} and returns the DOM as serialised after the page's scripts ran. */
+    public static String dumpDom(Path chromium, String url, int width, int height, Path work) throws IOException {
+        return run(chromium, url, width, height, work, "--dump-dom");
+    }
+
+    private static String run(Path chromium, String url, int width, int height, Path work, String action) throws IOException {
+        Path profile = Files.createTempDirectory(work, "profile");
+        Path stdout = work.resolve("chromium-out.txt");
         List<String> cmd = Arrays.asList(chromium.toString(), "--headless", "--no-sandbox", "--use-gl=swiftshader",
             "--enable-unsafe-swiftshader", "--disable-background-networking", "--disable-component-update",
             "--disable-sync", "--no-first-run", "--disable-gpu-sandbox", "--hide-scrollbars",
             "--user-data-dir=" + profile, "--window-size=" + width + "," + height, "--virtual-time-budget=10000",
-            "--screenshot=" + shot, url);
-        ProcessBuilder pb = new ProcessBuilder(cmd).redirectErrorStream(true)
-            .redirectOutput(work.resolve("chromium.log").toFile());
-        Process p = pb.start();
+            action, url);
+        Process p = new ProcessBuilder(cmd).redirectOutput(stdout.toFile())
+            .redirectError(work.resolve("chromium.log").toFile()).start();
         try {
             if (!p.waitFor(45, TimeUnit.SECONDS)) {
                 p.destroyForcibly();
@@ -92,11 +108,17 @@ public final class HeadlessChromium {
             p.destroyForcibly();
             Thread.currentThread().interrupt();
             throw new IOException("Interrupted while waiting for Chromium.", e);
+        } finally {
+            deleteTree(profile);
         }
-        File f = shot.toFile();
-        if (!f.isFile()) {
-            throw new IOException("Chromium wrote no screenshot for " + url + "; see " + work.resolve("chromium.log"));
+        return new String(Files.readAllBytes(stdout), java.nio.charset.StandardCharsets.UTF_8);
+    }
+
+    private static void deleteTree(Path p) {
+        try (java.util.stream.Stream<Path> s = Files.walk(p)) {
+            s.sorted(java.util.Comparator.reverseOrder()).forEach(q -> q.toFile().delete());
+        } catch (IOException ignored) {
+            // A profile left behind in the build folder is harmless.
         }
-        return ImageIO.read(f);
     }
 }
