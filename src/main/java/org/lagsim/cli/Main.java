@@ -1,5 +1,6 @@
 package org.lagsim.cli;
 
+import org.lagsim.estimate.EstimationResult;
 import org.lagsim.estimate.EstimationSettings;
 import org.lagsim.estimate.IlluminationEstimator;
 import org.lagsim.estimate.IlluminationParameters;
@@ -300,18 +301,21 @@ public final class Main {
         double bg = p.has("--background") ? p.number("--background", 0) : Background.estimate(ref);
         long t0 = System.nanoTime();
         IlluminationParameters params;
+        String report = null;
         if (p.has("--params-in")) {
             params = ParametersJson.read(new File(p.required("--params-in")).toPath());
             if (params.nAngles() != ref.nAngles())
                 throw CliException.input(p.required("--params-in") + " has " + params.nAngles() + " angles, the data " + ref.nAngles());
             out.println("parameters from " + p.required("--params-in"));
         } else {
-            params = IlluminationEstimator.estimate(ref, optics, bg, estimationSettings(p));
+            EstimationResult r = IlluminationEstimator.estimateDetailed(ref, optics, bg, estimationSettings(p));
+            params = r.parameters();
             out.printf(Locale.ROOT, "estimated on frame %d in %.0f ms%n", ef + 1, (System.nanoTime() - t0) / 1e6);
+            report = Report.format(r, optics);
         }
         out.println(optics);
         out.printf(Locale.ROOT, "background %.2f ADU%s%n", bg, p.has("--background") ? "" : " (estimated)");
-        out.println(Report.format(params, optics));
+        out.println(report == null ? Report.format(params, optics) : report);
         if (p.has("--params-out")) {
             File po = new File(p.required("--params-out"));
             TiffIO.checkNotInput(po, raw.file);
@@ -377,11 +381,12 @@ public final class Main {
         SimFrame ref = raw.frames.get(ef);
         double bg = p.has("--background") ? p.number("--background", 0) : Background.estimate(ref);
         long t0 = System.nanoTime();
-        IlluminationParameters params = IlluminationEstimator.estimate(ref, optics, bg, estimationSettings(p));
+        EstimationResult r = IlluminationEstimator.estimateDetailed(ref, optics, bg, estimationSettings(p));
+        IlluminationParameters params = r.parameters();
         double ms = (System.nanoTime() - t0) / 1e6;
         out.println(optics);
         out.printf(Locale.ROOT, "frame %d, background %.2f ADU, estimated in %.0f ms%n", ef + 1, bg, ms);
-        out.println(Report.format(params, optics));
+        out.println(Report.format(r, optics));
         if (p.has("--params-out")) {
             File po = new File(p.required("--params-out"));
             TiffIO.checkNotInput(po, raw.file);
@@ -392,11 +397,7 @@ public final class Main {
 
     private static void sectioning(Options.Parsed p, PrintStream out) throws CliException, IOException {
         File output = new File(p.required("--output"));
-        String m = p.string("--method", "square-law").trim().toLowerCase(Locale.ROOT).replace('_', '-');
-        Sectioning.Method method;
-        if (m.equals("square-law")) method = Sectioning.Method.SQUARE_LAW;
-        else if (m.equals("homodyne")) method = Sectioning.Method.HOMODYNE;
-        else throw CliException.usage("--method '" + m + "' is unknown: use square-law or homodyne", p.usage());
+        Sectioning.Method method = Sectioning.Method.parse(p.string("--method", "square-law"));
         String a = p.string("--angle", "all");
         int angle;
         if (a.equalsIgnoreCase("all")) angle = -1;
@@ -409,6 +410,6 @@ public final class Main {
         float[][] result = new float[raw.frames.size()][];
         for (int f = 0; f < result.length; f++) result[f] = Sectioning.reconstruct(raw.frames.get(f), bg, method, angle);
         TiffIO.writeFloat(output, result, raw.image.width(), raw.image.height(), raw.image.pixelNm(), raw.file);
-        out.println("wrote " + output + " (" + result.length + " sectioned frame(s), " + m + ")");
+        out.println("wrote " + output + " (" + result.length + " sectioned frame(s), " + method.key() + ")");
     }
 }

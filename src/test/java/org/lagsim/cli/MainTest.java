@@ -206,28 +206,65 @@ class MainTest {
         assertEquals(sum, wf.planes()[1][123], 1e-3);
     }
 
-    // The tests below need the lead's estimator and reconstruction plan.
+    /** Runs simulate, then estimate on its raw.tif, and returns the worst k error in raw Fourier pixels. */
+    private double estimatedKError(String preset, int size, String na, String emission, String... extra) throws Exception {
+        Path sim = dir.resolve(preset + size);
+        assertEquals(0, run("simulate", "--preset", preset, "--size", "" + size, "--seed", "5", "--out", sim.toString()).code());
+        File params = dir.resolve(preset + size + ".json").toFile();
+        String[] base = {"estimate", "--input", sim.resolve("raw.tif").toString(), "--na", na, "--emission", emission, "--params-out", params.getPath()};
+        String[] args = Arrays.copyOf(base, base.length + extra.length);
+        System.arraycopy(extra, 0, args, base.length, extra.length);
+        Result r = run(args);
+        assertEquals(0, r.code(), r.err());
+        assertTrue(r.out().contains("peak contrast"), r.out());
+        IlluminationParameters est = ParametersJson.read(params.toPath()), truth = ParametersJson.read(sim.resolve("params.json"));
+        double worst = 0;
+        for (int a = 0; a < 3; a++)
+            worst = Math.max(worst, size * Math.hypot(est.angle(a).kx() - truth.angle(a).kx(), est.angle(a).ky() - truth.angle(a).ky()));
+        return worst;
+    }
+
+    @Test
+    void estimateRecoversTheWater60xPattern() throws Exception {
+        double e = estimatedKError("water60x", 128, "1.2", "600");
+        assertTrue(e < 0.05, "k error " + e + " raw Fourier pixels");
+    }
+
+    /** The hardest case: a pattern beyond the widefield cutoff on a 128 px field, searched over the whole spectrum. */
+    @Test
+    void estimateRecoversTheTirfPatternBeyondTheCutoffWithoutHints() throws Exception {
+        double e = estimatedKError("tirf100x", 128, "1.49", "525");
+        assertTrue(e < 0.05, "k error " + e + " raw Fourier pixels");
+    }
 
     @Test
     void reconstructWritesTwiceSampledFramesWithHalvedPixelSize() throws Exception {
-        File in = rawStack("raw.tif", 128, 2);
+        SimulatedStack truth = Simulator.simulate(SimulationSettings.preset("water60x").size(128).frames(2).seed(3).build());
+        File in = dir.resolve("raw.tif").toFile();
+        TiffIO.writeUint16(in, truth.rawPlanes(), 128, 128, 108);
         File out = dir.resolve("sim.tif").toFile();
         File params = dir.resolve("p.json").toFile();
-        Result r = run("reconstruct", "--input", in.getPath(), "--output", out.getPath(), "--na", "1.49", "--emission", "525",
+        Result r = run("reconstruct", "--input", in.getPath(), "--output", out.getPath(), "--na", "1.2", "--emission", "600",
                 "--threads", "2", "--params-out", params.getPath());
         assertEquals(0, r.code(), r.err());
         TiffIO.Image sim = TiffIO.read(out);
         assertEquals(2, sim.nPlanes());
         assertEquals(256, sim.width());
         assertEquals(256, sim.height());
-        assertEquals(32.5, sim.pixelNm(), 1e-3);
+        assertEquals(54, sim.pixelNm(), 1e-3);
         IlluminationParameters est = ParametersJson.read(params.toPath());
-        SimulatedStack truth = Simulator.simulate(SimulationSettings.preset("tirf100x").size(128).frames(2).seed(3).build());
         for (int a = 0; a < 3; a++) {
             double dk = Math.hypot(est.angle(a).kx() - truth.parameters().angle(a).kx(), est.angle(a).ky() - truth.parameters().angle(a).ky());
             assertTrue(dk * 128 < 0.05, "k error of angle " + (a + 1) + ": " + dk * 128 + " Fourier pixels");
         }
         assertTrue(r.out().contains("modulation"), r.out());
+        // Both frames show the same object: the reconstruction must beat the upsampled widefield against the truth.
+        float[] wf = new float[128 * 128];
+        for (int k = 0; k < 9; k++) for (int i = 0; i < wf.length; i++) wf[i] += truth.rawPlanes()[9 + k][i];
+        float[] t = truth.truth(1);
+        double eSim = org.lagsim.simulate.Metrics.nrmsAfterAffineFit(sim.planes()[1], t, 256, 256, 16);
+        double eWf = org.lagsim.simulate.Metrics.nrmsAfterAffineFit(org.lagsim.simulate.Metrics.upsample2x(wf, 128, 128), t, 256, 256, 16);
+        assertTrue(eSim < eWf, "SIM error " + eSim + " vs widefield " + eWf);
     }
 
     @Test
