@@ -70,6 +70,19 @@ public final class RichardsonLucy {
         }
     }
 
+    /**
+     * The transfer function that n RL steps give a weak-contrast image blurred by an OTF value h:
+     * linearising the update around a smooth estimate gives e_n = (1 - h^2)^n e_0 + h d (1 - (1 - h^2)^n) / h^2
+     * in Fourier space, so starting from the data (e_0 = d = h s) the object s is seen through
+     * h (1 - h^2)^n + 1 - (1 - h^2)^n: h itself for n = 0, 1 where h = 1, and h + n h^2 for small h.
+     * A Wiener stage after RL in must weight the bands with this, not with h, or it deconvolves twice.
+     */
+    public static double linearTransfer(double h, int steps) {
+        if (h <= 0) return 0;
+        double q = Math.pow(1 - h * h, steps);
+        return h * q + 1 - q;
+    }
+
     public int width() { return width; }
     public int height() { return height; }
 

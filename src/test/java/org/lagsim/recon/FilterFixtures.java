@@ -83,4 +83,50 @@ final class FilterFixtures {
         for (float v : a) m = Math.min(m, v);
         return m;
     }
+
+    /** Least-squares scale a minimising |a out - truth| over the field without a border margin. */
+    static double fitScale(float[] out, float[] truth, int n, int margin) {
+        double ot = 0, oo = 0;
+        for (int i = margin; i < n - margin; i++)
+            for (int j = margin; j < n - margin; j++) {
+                double o = out[i * n + j];
+                ot += o * truth[i * n + j];
+                oo += o * o;
+            }
+        return ot / oo;
+    }
+
+    /**
+     * Relative RMS error |a out - truth| / |truth| after the best scale a, without a border margin:
+     * reconstructions differ in their intensity units, not in what the comparison should judge.
+     */
+    static double scaledError(float[] out, float[] truth, int n, int margin) {
+        double a = fitScale(out, truth, n, margin), e = 0, t = 0;
+        for (int i = margin; i < n - margin; i++)
+            for (int j = margin; j < n - margin; j++) {
+                double d = a * out[i * n + j] - truth[i * n + j];
+                e += d * d;
+                t += (double) truth[i * n + j] * truth[i * n + j];
+            }
+        return Math.sqrt(e / t);
+    }
+
+    /** Energy of an n x n image's spectrum inside discs of the given radius (bins) around the given bins and their mirrors. */
+    static double spectralEnergyNear(float[] img, int n, double[][] centresBins, double radiusBins) {
+        float[] c = Fft2D.toComplex(img);
+        Fft2D.of(n, n).forward(c);
+        double e = 0;
+        for (int v = 0; v < n; v++)
+            for (int u = 0; u < n; u++) {
+                double fu = Fft2D.signedIndex(u, n), fv = Fft2D.signedIndex(v, n);
+                for (double[] ctr : centresBins) {
+                    if (Math.hypot(fu - ctr[0], fv - ctr[1]) <= radiusBins || Math.hypot(fu + ctr[0], fv + ctr[1]) <= radiusBins) {
+                        int i = 2 * (v * n + u);
+                        e += (double) c[i] * c[i] + (double) c[i + 1] * c[i + 1];
+                        break;
+                    }
+                }
+            }
+        return e;
+    }
 }

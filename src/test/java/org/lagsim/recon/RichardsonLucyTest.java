@@ -97,6 +97,33 @@ class RichardsonLucyTest {
     }
 
     @Test
+    void weakContrastTransferFollowsTheLinearisedFormula() {
+        // A faint cosine on a flat background keeps RL in its linear regime; the amplitude that
+        // survives n steps, relative to the object's, is linearTransfer(OTF, n).
+        int w = 128, h = 128;
+        float[] otf = FilterFixtures.otfGrid(OPTICS, w, h);
+        RichardsonLucy rl = new RichardsonLucy(w, h, otf);
+        for (int cycles : new int[] {8, 24, 40}) {
+            float[] object = new float[w * h];
+            for (int y = 0; y < h; y++)
+                for (int x = 0; x < w; x++) object[y * w + x] = (float) (100 * (1 + 0.01 * Math.cos(2 * Math.PI * cycles * x / w)));
+            float[] data = FilterFixtures.convolve(object, otf, w, h);
+            double hf = otf[cycles];
+            for (int steps : new int[] {1, 5, 20}) {
+                float[] out = rl.deconvolve(data, steps);
+                double amp = 0;
+                for (int x = 0; x < w; x++) amp += (out[x] - 100) * Math.cos(2 * Math.PI * cycles * x / w);
+                amp = amp * 2 / w; // the object amplitude is 100 * 0.01 = 1
+                assertEquals(RichardsonLucy.linearTransfer(hf, steps), amp, 0.02,
+                        cycles + " cycles, " + steps + " steps, OTF " + hf);
+            }
+        }
+        assertEquals(0.3, RichardsonLucy.linearTransfer(0.3, 0), 1e-12);
+        assertEquals(1, RichardsonLucy.linearTransfer(1, 7), 1e-12);
+        assertEquals(0, RichardsonLucy.linearTransfer(0, 7), 1e-12);
+    }
+
+    @Test
     void concurrentCallsGiveIdenticalResults() throws Exception {
         int w = 128, h = 128;
         float[] otf = FilterFixtures.otfGrid(OPTICS, w, h);
