@@ -1,0 +1,154 @@
+package org.lagsim.ij;
+
+import com.google.gson.GsonBuilder;
+import ij.ImagePlus;
+import ij.io.FileInfo;
+import org.lagsim.batch.Cancellation;
+import org.lagsim.batch.ProgressListener;
+import org.lagsim.batch.QualityReport;
+import org.lagsim.batch.ReconstructionRequest;
+import org.lagsim.batch.StackReconstruction;
+import org.lagsim.estimate.AngleParameters;
+import org.lagsim.layout.FileNameConventions;
+import org.lagsim.recon.FilterSettings;
+
+import java.awt.Rectangle;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+
+/**
+ * Reconstructs a raw ImagePlus with LAG SIM settings and turns the core result into a documented
+ * result image (Info text) and a JSON report (parameters, estimates, warnings). Shared by Fast LAG
+ * SIM, the Parameter chooser, the LAG SIM dialog and its batch mode.
+ */
+public final class IjReconstruction {
+    /** The result image with its report. */
+    public static final class Outcome {
+        public final ImagePlus image;
+        public final StackReconstruction.Result result;
+        public final String info;
+        public final String json;
+
+        Outcome(ImagePlus image, StackReconstruction.Result result, String info, String json) {
+            this.image = image;
+            this.result = result;
+            this.info = info;
+            this.json = json;
+        }
+    }
+
+    private IjReconstruction() {}
+
+    /** The file name the image came from, or its title. */
+    public static String fileName(ImagePlus imp) {
+        FileInfo fi = imp.getOriginalFileInfo();
+        return fi != null && fi.fileName != null && !fi.fileName.isEmpty() ? fi.fileName : imp.getTitle();
+    }
+
+    /**
+     * Emission wavelengths from the image's file name, formatted for the emission field, when they
+     * fit its channel count (one per channel or one for all); null otherwise.
+     */
+    public static String emissionsFromName(ImagePlus imp) {
+        List<Double> em = FileNameConventions.emissions(fileName(imp));
+        if (em.isEmpty() || (em.size() != 1 && em.size() != imp.getNChannels())) return null;
+        return LagSimSettings.formatEmissions(em);
+    }
+
+    /** Title of the result: the raw title without extension plus "_SIM". */
+    public static String resultTitle(ImagePlus imp) { return FileNameConventions.baseName(imp.getTitle()) + "_SIM"; }
+
+    public static Outcome reconstruct(ImagePlus imp, LagSimSettings settings, boolean adaptiveWiener, Rectangle crop,
+                                      StackReconstruction.QualityGate gate, ProgressListener listener, Cancellation cancel) {
+        SimImages source = SimImages.of(imp, settings.rawOrder, crop);
+        if (source.detected() != null) {
+            listener.log("LAG SIM: raw order detected: " + source.detected()
+                    + (source.detected().isConfident() ? "" : "; the data do not tell the orders apart clearly: set the raw order yourself if the result looks wrong"));
+        }
+        ReconstructionRequest req = settings.request(source.layout().channels(), adaptiveWiener);
+        StackReconstruction.Result r = StackReconstruction.run(source.layout(), source, req, gate, listener, cancel);
+        String info = info(imp, source, req, r);
+        ImagePlus out = ResultImages.hyperstack(resultTitle(imp), imp, source.layout(), r.frames, r.width, r.height, 2, info);
+        return new Outcome(out, r, info, json(imp, source, req, r));
+    }
+
+    static String info(ImagePlus imp, SimImages source, ReconstructionRequest req, StackReconstruction.Result r) {
+        StringBuilder s = new StringBuilder("LAG SIM reconstruction\n");
+        s.append("Source: ").append(fileName(imp)).append('\n');
+        if (source.crop().width != imp.getWidth() || source.crop().height != imp.getHeight())
+            s.append("Region: ").append(source.crop().x).append(',').append(source.crop().y).append(' ')
+                    .append(source.crop().width).append('x').append(source.crop().height).append('\n');
+        s.append("Raw layout: ").append(source.layout()).append('\n');
+        s.append("Settings: ").append(req).append('\n');
+        for (StackReconstruction.ChannelEstimate e : r.estimates) s.append(e.text()).append('\n');
+        List<String> w = r.warnings();
+        s.append(w.isEmpty() ? "No warnings.\n" : w.size() + " warning(s), see above.\n");
+        return s.toString();
+    }
+
+    static String json(ImagePlus imp, SimImages source, ReconstructionRequest req, StackReconstruction.Result r) {
+        Map<String, Object> root = new LinkedHashMap<>();
+        root.put("source", fileName(imp));
+        root.put("layout", source.layout().toString());
+        root.put("lens", req.lens().label());
+        root.put("slm_mode", req.mode().label());
+        root.put("output_pixel_size_um", imp.getCalibration().pixelWidth / 2);
+        List<Object> channels = new ArrayList<>();
+        for (StackReconstruction.ChannelEstimate e : r.estimates) {
+            Map<String, Object> ch = new LinkedHashMap<>();
+            ch.put("channel", e.channel + 1);
+            ch.put("optics", req.optics(e.channel).toString());
+            ch.put("emission_nm", req.optics(e.channel).emissionNm());
+            ch.put("background_adu", e.background);
+            ch.put("estimation_slice", e.slice + 1);
+            ch.put("estimation_frame", e.frame + 1);
+            ch.put("filter", filterMap(e.filters));
+            ch.put("expected_gain", Double.isNaN(e.report.expectedGain()) ? null : e.report.expectedGain());
+            List<Object> angles = new ArrayList<>();
+            for (int i = 0; i < e.parameters.nAngles(); i++) {
+                AngleParameters a = e.parameters.angle(i);
+                QualityReport.Angle q = e.report.angles().get(i);
+                Map<String, Object> m = new LinkedHashMap<>();
+                m.put("k_cycles_per_px", new double[] {a.kx(), a.ky()});
+                m.put("k_per_um", q.kPerUm);
+                m.put("angle_rad", a.angleRad());
+                m.put("period_nm", q.periodNm);
+                m.put("phases_rad", a.phases());
+                m.put("modulation", a.modulation());
+                m.put("resolution_gain", q.gain);
+                angles.add(m);
+            }
+            ch.put("angles", angles);
+            ch.put("warnings", e.report.warnings());
+            channels.add(ch);
+        }
+        root.put("channels", channels);
+        root.put("warnings", r.warnings());
+        return new GsonBuilder().setPrettyPrinting().serializeSpecialFloatingPointValues().create().toJson(root);
+    }
+
+    static Map<String, Object> filterMap(FilterSettings f) {
+        Map<String, Object> m = new LinkedHashMap<>();
+        m.put("filter_scheme", f.scheme().label());
+        m.put("wiener_parameter", f.wienerParameter());
+        m.put("apodisation_cutoff", f.apoCutoff());
+        m.put("apodisation_strength", f.apoStrength());
+        m.put("rl_steps", f.rlSteps());
+        m.put("otf_attenuation", f.attenuation());
+        m.put("attenuation_strength", f.attStrength());
+        m.put("attenuation_fwhm_per_um", f.attFwhm());
+        return m;
+    }
+
+    /** A short label of the filter settings, for comparison slices. */
+    public static String shortLabel(FilterSettings f) {
+        StringBuilder s = new StringBuilder(f.scheme().label());
+        if (!f.scheme().rlOut()) s.append(String.format(Locale.ROOT, ", w=%.3g, apo %.2g/%.2g", f.wienerParameter(), f.apoCutoff(), f.apoStrength()));
+        if (f.scheme().rlIn() || f.scheme().rlOut()) s.append(", RL steps ").append(f.rlSteps());
+        if (f.attenuation()) s.append(String.format(Locale.ROOT, ", att %.4g/%.3g", f.attStrength(), f.attFwhm()));
+        return s.toString();
+    }
+}

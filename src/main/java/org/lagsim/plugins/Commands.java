@@ -1,0 +1,67 @@
+package org.lagsim.plugins;
+
+import ij.IJ;
+import ij.ImagePlus;
+import ij.WindowManager;
+import org.lagsim.batch.Cancellation;
+import org.lagsim.batch.QualityReport;
+import org.lagsim.batch.StackReconstruction;
+import org.lagsim.ij.CommandDialog;
+
+/**
+ * What every LAG SIM command does the same way: find the active image, turn failures into a
+ * message that says what to do (a dialog in the GUI, a log line headless), and the low-modulation
+ * confirmation (asked in the GUI, logged headless).
+ */
+final class Commands {
+    private Commands() {}
+
+    /** Work that may fail with a message for the user. */
+    interface Body {
+        void run() throws Exception;
+    }
+
+    static void guarded(String command, Body body) {
+        try {
+            body.run();
+        } catch (Cancellation.CancelledException e) {
+            IJ.showStatus(command + ": cancelled");
+            IJ.log(command + ": cancelled");
+        } catch (UnsupportedOperationException e) {
+            fail(command, "this part of LAG SIM is not available in this build (" + e.getMessage() + "): update the LAG_SIM jar");
+        } catch (Exception e) {
+            fail(command, e.getMessage() == null ? e.toString() : e.getMessage());
+        } finally {
+            IJ.showProgress(1.0);
+        }
+    }
+
+    static void fail(String command, String message) {
+        IJ.log(command + ": ERROR: " + message);
+        if (!CommandDialog.isHeadless()) IJ.error(command, message);
+    }
+
+    /** The active image, or an error naming what is needed. */
+    static ImagePlus activeImage(ImagePlus given, String command) {
+        ImagePlus imp = given != null ? given : WindowManager.getCurrentImage();
+        if (imp == null)
+            throw new IllegalArgumentException("no image is open: open a raw SIM stack (9 planes per SIM frame) before running " + command);
+        return imp;
+    }
+
+    /**
+     * Shows the quality report; on low modulation asks in the GUI whether to go on (thesis 2.5.2),
+     * headless logs the warning and goes on.
+     */
+    static StackReconstruction.QualityGate gate(String command, boolean ask) {
+        return (QualityReport r) -> {
+            for (String w : r.warnings()) IJ.log(command + ": WARNING: " + w);
+            if (!r.lowModulation() || !ask || CommandDialog.isHeadless() || ij.Macro.getOptions() != null) return true;
+            return IJ.showMessageWithCancel(command,
+                    "The illumination pattern of channel " + (r.channel() + 1) + " has low modulation (below "
+                            + QualityReport.MIN_MODULATION + "):\n\n" + r.text()
+                            + "\nThe result may be noisy or show artefacts; higher-contrast SIM images give better results.\n"
+                            + "Reconstruct anyway?");
+        };
+    }
+}

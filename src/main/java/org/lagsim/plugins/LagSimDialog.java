@@ -1,0 +1,92 @@
+package org.lagsim.plugins;
+
+import ij.IJ;
+import ij.ImagePlus;
+import ij.Macro;
+import ij.WindowManager;
+import ij.io.DirectoryChooser;
+import ij.plugin.PlugIn;
+import org.lagsim.batch.FolderBatch;
+import org.lagsim.ij.CommandDialog;
+import org.lagsim.ij.FolderReconstruction;
+import org.lagsim.ij.IjProgress;
+import org.lagsim.ij.IjReconstruction;
+import org.lagsim.ij.LagSimSettings;
+
+import java.io.IOException;
+import java.nio.file.Path;
+import java.nio.file.Paths;
+
+/**
+ * Plugins > LAG SIM > LAG SIM dialog: the full reconstruction with every setting, of the active
+ * hyperstack (channels, z, t) or, with batch ticked, of every raw TIFF in a folder into an output
+ * folder (name_SIM.tif and name_SIM.json each). Defaults are the last used settings, including
+ * those tested in the Parameter chooser.
+ */
+public final class LagSimDialog implements PlugIn {
+    static final String COMMAND = "LAG SIM dialog";
+
+    @Override
+    public void run(String arg) {
+        Commands.guarded(COMMAND, () -> {
+            ImagePlus imp = WindowManager.getCurrentImage();
+            LagSimSettings s = LagSimSettings.load();
+            CommandDialog d = new CommandDialog(COMMAND);
+            SettingsFields.addOptics(d, s, imp == null ? null : IjReconstruction.emissionsFromName(imp));
+            SettingsFields.addFilters(d, s.filters);
+            d.number("Estimation_slice (0 = sharpest)", s.estimationSlice, 0, "");
+            d.number("Estimation_frame (0 = first)", s.estimationFrame, 0, "");
+            d.number("Background (camera offset, -1 = estimate)", s.background, 1, "ADU");
+            d.checkbox("Batch (reconstruct every raw TIFF in a folder)", false);
+            d.string("Input folder (batch)", s.inputFolder);
+            d.string("Output folder (batch; empty = beside the input)", s.outputFolder);
+            if (!d.show()) return;
+            SettingsFields.readOptics(d, s);
+            s.filters = SettingsFields.readFilters(d);
+            s.estimationSlice = (int) d.nextNumber();
+            s.estimationFrame = (int) d.nextNumber();
+            s.background = d.nextNumber();
+            boolean batch = d.nextBoolean();
+            String input = d.nextString(), output = d.nextString();
+            IjProgress progress = new IjProgress(COMMAND);
+            if (batch) {
+                runBatch(s, input, output, progress);
+                return;
+            }
+            if (imp == null)
+                throw new IllegalArgumentException("no image is open: open a raw SIM stack, or tick batch and give an input folder");
+            s.save();
+            IjReconstruction.Outcome o = IjReconstruction.reconstruct(imp, s, false, null, Commands.gate(COMMAND, true), progress, progress);
+            o.image.show();
+            IJ.log(COMMAND + ": done, " + o.result.warnings().size() + " warning(s); the parameters are in Image > Show Info");
+        });
+    }
+
+    static void runBatch(LagSimSettings s, String input, String output, IjProgress progress) throws IOException {
+        boolean interactive = !CommandDialog.isHeadless() && Macro.getOptions() == null;
+        if (input.isEmpty() && interactive) {
+            String dir = new DirectoryChooser("LAG SIM batch: folder of raw SIM TIFFs").getDirectory();
+            if (dir == null) return;
+            input = dir;
+        }
+        if (input.isEmpty()) throw new IllegalArgumentException("batch needs input=[folder of raw SIM TIFFs]");
+        Path in = Paths.get(input).toAbsolutePath().normalize();
+        if (output.isEmpty() && interactive) {
+            String dir = new DirectoryChooser("LAG SIM batch: output folder (not the input folder)").getDirectory();
+            if (dir == null) return;
+            output = dir;
+        }
+        Path out = output.isEmpty() ? defaultOutput(in) : Paths.get(output).toAbsolutePath().normalize();
+        s.inputFolder = in.toString();
+        s.outputFolder = output;
+        s.save();
+        FolderBatch.Report r = FolderReconstruction.run(in, out, s, progress);
+        if (!r.failures().isEmpty() && interactive) IJ.showMessage(COMMAND, r.summary());
+    }
+
+    /** The folder beside the input named after it with "_SIM": results never go among the raw files. */
+    static Path defaultOutput(Path in) {
+        Path name = in.getFileName();
+        return in.resolveSibling((name == null ? "raw" : name.toString()) + "_SIM");
+    }
+}

@@ -1,0 +1,62 @@
+package org.lagsim.plugins;
+
+import org.lagsim.ij.CommandDialog;
+import org.lagsim.ij.LagSimSettings;
+import org.lagsim.layout.RawOrder;
+import org.lagsim.optics.Lens;
+import org.lagsim.optics.SlmMode;
+import org.lagsim.recon.FilterScheme;
+import org.lagsim.recon.FilterSettings;
+
+/**
+ * The dialog fields shared by the Parameter chooser and the LAG SIM dialog, so both use the same
+ * labels and macro keys: optics (lens, na, pixel, slm, emission, raw) and filters (filter, wiener,
+ * apodisation_cutoff, apodisation_strength, rl_steps, otf_attenuation, attenuation_strength,
+ * attenuation_fwhm). Add and read them in the same order.
+ */
+final class SettingsFields {
+    private SettingsFields() {}
+
+    static final String[] SLM_LABELS = {SlmMode.SIM.label(), SlmMode.TIRF_SIM.label()};
+
+    static void addOptics(CommandDialog d, LagSimSettings s, String emissionDefault) {
+        d.choice("Lens", Lens.labels(), s.lens.label());
+        d.number("NA (Custom lens only)", s.customNa, 3, "");
+        d.number("Pixel size at the sample (Custom lens only)", s.customPixelNm, 1, "nm");
+        d.choice("SLM mode", SLM_LABELS, s.mode.label());
+        d.string("Emission (nm, one per channel)", emissionDefault != null ? emissionDefault : s.emissions);
+        d.choice("Raw order", RawOrder.labels(), s.rawOrder.label());
+    }
+
+    static void readOptics(CommandDialog d, LagSimSettings s) {
+        s.lens = Lens.fromLabel(d.nextChoice());
+        s.customNa = d.nextNumber();
+        s.customPixelNm = d.nextNumber();
+        s.mode = SlmMode.fromLabel(d.nextChoice());
+        s.emissions = d.nextString();
+        LagSimSettings.parseEmissions(s.emissions);
+        s.rawOrder = RawOrder.parse(d.nextChoice());
+    }
+
+    static void addFilters(CommandDialog d, FilterSettings f) {
+        d.choice("Filter scheme", FilterScheme.labels(), f.scheme().label());
+        d.number("Wiener_parameter", f.wienerParameter(), 3, "");
+        d.number("Apodisation_cutoff", f.apoCutoff(), 2, "(1 = widefield, 2 = doubling)");
+        d.number("Apodisation_strength", f.apoStrength(), 2, "");
+        d.number("RL_steps", f.rlSteps(), 0, "");
+        d.checkbox("OTF_attenuation (optical sectioning)", f.attenuation());
+        d.number("Attenuation_strength", f.attStrength(), 4, "(0..1)");
+        d.number("Attenuation_FWHM", f.attFwhm(), 2, "1/um");
+    }
+
+    static FilterSettings readFilters(CommandDialog d) {
+        FilterScheme scheme = FilterScheme.parse(d.nextChoice());
+        double w = d.nextNumber(), ac = d.nextNumber(), as = d.nextNumber();
+        double steps = d.nextNumber();
+        boolean att = d.nextBoolean();
+        double strength = d.nextNumber(), fwhm = d.nextNumber();
+        if (steps != Math.rint(steps)) throw new IllegalArgumentException("RL steps " + steps + " must be a whole number, e.g. 5");
+        return FilterSettings.builder().scheme(scheme).wienerParameter(w).apoCutoff(ac).apoStrength(as).rlSteps((int) steps)
+                .attenuation(att).attStrength(strength).attFwhm(fwhm).build();
+    }
+}
