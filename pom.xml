@@ -70,13 +70,43 @@
         </configuration>
       </plugin>
       <plugin>
+        <!-- Sets ${net.imagej:ij1-patcher:jar} to the jar's path, for the -javaagent of the plugin tests. -->
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-dependency-plugin</artifactId>
+        <version>2.8</version>
+        <executions>
+          <execution>
+            <goals><goal>properties</goal></goals>
+          </execution>
+        </executions>
+      </plugin>
+      <plugin>
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-surefire-plugin</artifactId>
         <version>3.5.2</version>
         <configuration>
           <argLine>-Xmx6g -Djava.awt.headless=true</argLine>
           <trimStackTrace>false</trimStackTrace>
+          <excludes>
+            <exclude>org/lagsim/plugins/headless/**</exclude>
+          </excludes>
         </configuration>
+        <executions>
+          <execution>
+            <!-- The Fiji commands run through IJ.run in ImageJ patched for headless use, as Fiji's
+                 headless mode does; the patching must happen before any ImageJ class loads, so these
+                 tests get their own JVM with the ij1-patcher agent. -->
+            <id>plugin-headless</id>
+            <goals><goal>test</goal></goals>
+            <configuration>
+              <argLine>-Xmx3g -javaagent:${net.imagej:ij1-patcher:jar}=init --add-opens=java.base/java.lang=ALL-UNNAMED -Djava.awt.headless=true -Dij1.plugin.dirs=${project.build.outputDirectory}</argLine>
+              <excludes combine.self="override"/>
+              <includes>
+                <include>org/lagsim/plugins/headless/**</include>
+              </includes>
+            </configuration>
+          </execution>
+        </executions>
       </plugin>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>

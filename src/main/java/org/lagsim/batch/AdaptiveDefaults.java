@@ -22,7 +22,7 @@ public final class AdaptiveDefaults {
     public static final double REFERENCE_WIENER = 0.05;
     public static final double REFERENCE_MODULATION = 0.8;
     /** Noise-to-signal power ratio of a raw plane with about 1000 photons at its brightest. */
-    public static final double NSR_REFERENCE = 2e-3;
+    public static final double NSR_REFERENCE = 1e-3;
     public static final double MIN_WIENER = 0.01;
     public static final double MAX_WIENER = 0.5;
 
