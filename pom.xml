@@ -16,6 +16,7 @@
     <project.build.sourceEncoding>UTF-8</project.build.sourceEncoding>
     <!-- Separate build folders let several checkouts or agents build side by side: mvn -Dlagsim.buildDir=target-x test -->
     <lagsim.buildDir>${project.basedir}/target</lagsim.buildDir>
+    <lagsim.skipUnitTests>false</lagsim.skipUnitTests>
     <ij.version>1.54p</ij.version>
     <jtransforms.version>3.1</jtransforms.version>
     <gson.version>2.11.0</gson.version>
@@ -93,13 +94,21 @@
         </configuration>
         <executions>
           <execution>
+            <!-- -Dtest=... overrides the excludes above; to run only plugin tests use
+                 mvn test -Dtest=PluginCommandsTest -Dlagsim.skipUnitTests=true -->
+            <id>default-test</id>
+            <configuration>
+              <skipTests>${lagsim.skipUnitTests}</skipTests>
+            </configuration>
+          </execution>
+          <execution>
             <!-- The Fiji commands run through IJ.run in ImageJ patched for headless use, as Fiji's
                  headless mode does; the patching must happen before any ImageJ class loads, so these
                  tests get their own JVM with the ij1-patcher agent. -->
             <id>plugin-headless</id>
             <goals><goal>test</goal></goals>
             <configuration>
-              <argLine>-Xmx3g -javaagent:${net.imagej:ij1-patcher:jar}=init --add-opens=java.base/java.lang=ALL-UNNAMED -Djava.awt.headless=true -Dij1.plugin.dirs=${project.build.outputDirectory}</argLine>
+              <argLine>-Xmx3g -javaagent:${net.imagej:ij1-patcher:jar}=init --add-opens=java.base/java.lang=ALL-UNNAMED -Djava.awt.headless=true -Dij1.plugin.dirs=${project.build.outputDirectory} -Duser.home=${project.build.directory}/plugin-test-home</argLine>
               <excludes combine.self="override"/>
               <includes>
                 <include>org/lagsim/plugins/headless/**</include>

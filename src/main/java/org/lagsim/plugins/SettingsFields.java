@@ -40,7 +40,7 @@ final class SettingsFields {
 
     static void addFilters(CommandDialog d, FilterSettings f) {
         d.choice("Filter scheme", FilterScheme.labels(), f.scheme().label());
-        d.number("Wiener_parameter", f.wienerParameter(), 3, "");
+        d.number("Wiener parameter", f.wienerParameter(), 3, "");
         d.number("Apodisation_cutoff", f.apoCutoff(), 2, "(1 = widefield, 2 = doubling)");
         d.number("Apodisation_strength", f.apoStrength(), 2, "");
         d.number("RL_steps", f.rlSteps(), 0, "");
