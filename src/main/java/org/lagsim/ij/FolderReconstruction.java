@@ -37,7 +37,7 @@ public final class FolderReconstruction {
         LagSimSettings s = settings.copy();
         String fromName = IjReconstruction.emissionsFromName(imp);
         if (fromName != null) s.emissions = fromName;
-        IjReconstruction.Outcome o = IjReconstruction.reconstruct(imp, s, false, null, StackReconstruction.QualityGate.ALWAYS, listener, cancel);
+        IjReconstruction.Outcome o = IjReconstruction.reconstruct(imp, s, false, null, true, StackReconstruction.QualityGate.ALWAYS, listener, cancel);
         for (String w : o.result.warnings()) listener.log("LAG SIM batch: WARNING " + in.getFileName() + ": " + w);
         String base = FileNameConventions.baseName(in.getFileName().toString()) + "_SIM";
         output.write(base + ".tif", p -> {

@@ -61,9 +61,20 @@ public final class IjReconstruction {
     /** Title of the result: the raw title without extension plus "_SIM". */
     public static String resultTitle(ImagePlus imp) { return FileNameConventions.baseName(imp.getTitle()) + "_SIM"; }
 
-    public static Outcome reconstruct(ImagePlus imp, LagSimSettings settings, boolean adaptiveWiener, Rectangle crop,
+    /**
+     * @param forgiving for batch runs over mixed files: an estimation slice or frame the file does
+     *     not have falls back to the automatic choice (logged) instead of failing the file
+     */
+    public static Outcome reconstruct(ImagePlus imp, LagSimSettings settings, boolean adaptiveWiener, Rectangle crop, boolean forgiving,
                                       StackReconstruction.QualityGate gate, ProgressListener listener, Cancellation cancel) {
         SimImages source = SimImages.of(imp, settings.rawOrder, crop);
+        if (forgiving && (settings.estimationSlice > source.layout().slices() || settings.estimationFrame > source.layout().frames())) {
+            listener.log("LAG SIM: " + imp.getTitle() + " has " + source.layout().slices() + " slice(s) and " + source.layout().frames()
+                    + " frame(s) of SIM frames, fewer than the estimation slice/frame asked for: estimating on the sharpest slice of the first frame");
+            settings = settings.copy();
+            settings.estimationSlice = 0;
+            settings.estimationFrame = 0;
+        }
         if (source.detected() != null) {
             listener.log("LAG SIM: raw order detected: " + source.detected()
                     + (source.detected().isConfident() ? "" : "; the data do not tell the orders apart clearly: set the raw order yourself if the result looks wrong"));

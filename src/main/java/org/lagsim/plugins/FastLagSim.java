@@ -38,7 +38,7 @@ public final class FastLagSim implements PlugIn {
             LagSimSettings s = settingsFor(imp);
             if (s == null) return;
             IjProgress progress = new IjProgress(COMMAND);
-            IjReconstruction.Outcome o = IjReconstruction.reconstruct(imp, s, true, null, Commands.gate(COMMAND, true), progress, progress);
+            IjReconstruction.Outcome o = IjReconstruction.reconstruct(imp, s, true, null, false, Commands.gate(COMMAND, true), progress, progress);
             o.image.show();
             IJ.log(COMMAND + ": done, " + o.result.warnings().size() + " warning(s); the parameters are in Image > Show Info");
         });

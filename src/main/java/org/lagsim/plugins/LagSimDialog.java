@@ -36,7 +36,6 @@ public final class LagSimDialog implements PlugIn {
             SettingsFields.addFilters(d, s.filters);
             d.number("Estimation_slice (0 = sharpest)", s.estimationSlice, 0, "");
             d.number("Estimation_frame (0 = first)", s.estimationFrame, 0, "");
-            d.number("Background (camera offset, -1 = estimate)", s.background, 1, "ADU");
             d.checkbox("Batch (reconstruct every raw TIFF in a folder)", false);
             d.string("Input folder (batch)", s.inputFolder);
             d.string("Output folder (batch; empty = beside the input)", s.outputFolder);
@@ -45,7 +44,6 @@ public final class LagSimDialog implements PlugIn {
             s.filters = SettingsFields.readFilters(d);
             s.estimationSlice = (int) d.nextNumber();
             s.estimationFrame = (int) d.nextNumber();
-            s.background = d.nextNumber();
             boolean batch = d.nextBoolean();
             String input = d.nextString(), output = d.nextString();
             IjProgress progress = new IjProgress(COMMAND);
@@ -56,7 +54,7 @@ public final class LagSimDialog implements PlugIn {
             if (imp == null)
                 throw new IllegalArgumentException("no image is open: open a raw SIM stack, or tick batch and give an input folder");
             s.save();
-            IjReconstruction.Outcome o = IjReconstruction.reconstruct(imp, s, false, null, Commands.gate(COMMAND, true), progress, progress);
+            IjReconstruction.Outcome o = IjReconstruction.reconstruct(imp, s, false, null, false, Commands.gate(COMMAND, true), progress, progress);
             o.image.show();
             IJ.log(COMMAND + ": done, " + o.result.warnings().size() + " warning(s); the parameters are in Image > Show Info");
         });

@@ -10,13 +10,13 @@ import ij.process.FloatProcessor;
 import org.lagsim.batch.ReconstructionRequest;
 import org.lagsim.batch.StackReconstruction;
 import org.lagsim.ij.CommandDialog;
-import org.lagsim.ij.IjProgress;
 import org.lagsim.ij.IjReconstruction;
 import org.lagsim.ij.LagSimSettings;
 import org.lagsim.ij.ResultImages;
 import org.lagsim.ij.SimImages;
 import org.lagsim.layout.RawLayout;
 import org.lagsim.recon.FilterSettings;
+import org.lagsim.recon.ReconstructionPlan;
 
 import java.awt.Rectangle;
 
@@ -72,16 +72,19 @@ public final class ParameterChooser implements PlugIn {
         if (c < 1 || c > l.channels() || z < 1 || z > l.slices() || t < 1 || t > l.frames())
             throw new IllegalArgumentException(String.format("SIM frame c%d z%d t%d does not exist: the image has %d channel(s), %d slice(s), %d time point(s) of SIM frames",
                     c, z, t, l.channels(), l.slices(), l.frames()));
-        ReconstructionRequest all = s.request(l.channels(), false);
-        ReconstructionRequest one = new ReconstructionRequest(java.util.Collections.singletonList(all.optics(c - 1)), s.lens, s.mode, s.filters,
-                false, 1, 1, s.background, 1);
-        RawLayout single = RawLayout.of(1, l.planesPerFrame(), 1, l.nAngles(), l.nPhases(), l.order());
-        IjProgress progress = new IjProgress(COMMAND);
-        StackReconstruction.Result r = StackReconstruction.run(single, (cc, zz, tt) -> src.frame(c - 1, z - 1, t - 1), one,
-                Commands.gate(COMMAND, false), progress, progress);
+        LagSimSettings here = s.copy();
+        here.estimationSlice = z;
+        here.estimationFrame = t;
+        ReconstructionRequest req = here.request(l.channels(), false);
+        // The pattern is estimated on the tested frame itself, so a region test needs no other data.
+        StackReconstruction.ChannelEstimate e = StackReconstruction.estimate(l, src, req, c - 1);
+        IJ.log(e.text());
+        Commands.gate(COMMAND, false).proceed(e.report);
+        float[] px = ReconstructionPlan.create(src.width(), src.height(), req.optics(c - 1), e.parameters, e.filters)
+                .reconstruct(src.frame(c - 1, z - 1, t - 1), e.background);
         String label = IjReconstruction.shortLabel(s.filters) + String.format(" [c%d z%d t%d]", c, z, t);
         IJ.log(COMMAND + ": test " + label);
-        return append(title, imp, r.frames[0], r.width, r.height, label, s.filters);
+        return append(title, imp, px, 2 * src.width(), 2 * src.height(), label, s.filters);
     }
 
     static ImagePlus append(String title, ImagePlus raw, float[] px, int w, int h, String label, FilterSettings f) {

@@ -10,7 +10,7 @@ import org.lagsim.recon.FilterSettings;
 
 /**
  * The dialog fields shared by the Parameter chooser and the LAG SIM dialog, so both use the same
- * labels and macro keys: optics (lens, na, pixel, slm, emission, raw) and filters (filter, wiener,
+ * labels and macro keys: optics (lens, na, pixel, slm, emission, raw, background) and filters (filter, wiener,
  * apodisation_cutoff, apodisation_strength, rl_steps, otf_attenuation, attenuation_strength,
  * attenuation_fwhm). Add and read them in the same order.
  */
@@ -26,6 +26,7 @@ final class SettingsFields {
         d.choice("SLM mode", SLM_LABELS, s.mode.label());
         d.string("Emission (nm, one per channel)", emissionDefault != null ? emissionDefault : s.emissions);
         d.choice("Raw order", RawOrder.labels(), s.rawOrder.label());
+        d.number("Background (camera offset, -1 = estimate)", s.background, 1, "ADU");
     }
 
     static void readOptics(CommandDialog d, LagSimSettings s) {
@@ -36,6 +37,7 @@ final class SettingsFields {
         s.emissions = d.nextString();
         LagSimSettings.parseEmissions(s.emissions);
         s.rawOrder = RawOrder.parse(d.nextChoice());
+        s.background = d.nextNumber();
     }
 
     static void addFilters(CommandDialog d, FilterSettings f) {

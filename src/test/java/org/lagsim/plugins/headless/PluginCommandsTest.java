@@ -57,6 +57,12 @@ class PluginCommandsTest {
         // Results are "shown" as batch-mode images, where WindowManager finds them by title.
         Interpreter.batchMode = true;
         raw = TestStacks.hyperstack(TITLE, 2, 3, 2, 128, RawOrder.PHASES_FASTEST);
+        // ImageJ creates ~/.imagej but not a missing home folder (here a test folder under target/).
+        try {
+            Files.createDirectories(Path.of(System.getProperty("user.home")));
+        } catch (java.io.IOException e) {
+            throw new IllegalStateException(e);
+        }
     }
 
     @BeforeEach
@@ -173,7 +179,7 @@ class PluginCommandsTest {
     @Test
     void parameterChooserAppendsLabelledTestsAndSetsTheDialogDefaults() {
         String common = "lens=[100X oil TIRF] slm=SIM emission=525,600 raw=[phases fastest] filter=[Wiener out] apodisation_cutoff=2 "
-                + "apodisation_strength=1 rl_steps=5 attenuation_strength=0.995 attenuation_fwhm=1.2 channel=2 slice=2 time=1 comparison=[cmp test]";
+                + "apodisation_strength=1 rl_steps=5 attenuation_strength=0.995 attenuation_fwhm=1.2 background=100 channel=2 slice=2 time=1 comparison=[cmp test]";
         IJ.run(raw, "Parameter chooser", common + " wiener=0.02");
         IJ.run(raw, "Parameter chooser", common + " wiener=0.2");
         ImagePlus cmp = result("cmp test");
@@ -185,11 +191,11 @@ class PluginCommandsTest {
         FilterSettings f = FilterSettings.builder().wienerParameter(0.2).build();
         float[] expected = (float[]) cmp.getStack().getProcessor(2).getPixels();
         // the chooser estimates on the tested frame itself (slice 2, frame 1): the same frame core() estimates on
-        assertSame(core(1, 1, 0, f, false, -1), expected, "chooser test 2");
+        assertSame(core(1, 1, 0, f, false, 100), expected, "chooser test 2");
         assertEquals(0.2, LagSimSettings.load().filters.wienerParameter(), 1e-12);
 
         // The LAG SIM dialog now starts from the tested parameters: a run without wiener= uses 0.2.
-        IJ.run(raw, "LAG SIM dialog", "lens=[100X oil TIRF] emission=525,600");
+        IJ.run(raw, "LAG SIM dialog", "lens=[100X oil TIRF] emission=525,600 estimation_slice=0");
         assertTrue(result("cells_488_561_SIM").getInfoProperty().contains("Wiener parameter=0.2"), result("cells_488_561_SIM").getInfoProperty());
     }
 
