@@ -6,7 +6,11 @@ import ij.ImageStack;
 import ij.process.LUT;
 import ij.process.ShortProcessor;
 import org.lagsim.layout.RawOrder;
-import org.lagsim.testdata.RawSim;
+import org.lagsim.optics.Lens;
+import org.lagsim.optics.ResolutionTable;
+import org.lagsim.optics.SlmMode;
+import org.lagsim.simulate.SimulationSettings;
+import org.lagsim.simulate.Simulator;
 
 import java.awt.Color;
 
@@ -16,33 +20,43 @@ final class TestStacks {
 
     private TestStacks() {}
 
+    /** The simulator's plane (phases fastest) that sits at position k of a frame stored in the given order. */
+    private static int indexInFile(RawOrder order, int k) {
+        for (int a = 0; a < 3; a++)
+            for (int p = 0; p < 3; p++)
+                if (order.planeIndex(a, p, 3, 3) == k) return a * 3 + p;
+        throw new IllegalArgumentException("no plane " + k);
+    }
+
     /**
-     * Slice z = 1 (0-based) is in focus, the others blurred; each channel has its own beads.
+     * Made with the core's Simulator (100X TIRF lens, Table 2.1 pattern for 525 and 600 nm).
+     * Slice z = 1 (0-based) is in focus, the others carry strong out-of-focus haze; each channel has its own sample.
      * Calibrated for the 100X lens (65 nm pixels); channel colours green and magenta.
      */
     static ImagePlus hyperstack(String title, int channels, int slices, int frames, int size, RawOrder order) {
         ImageStack st = new ImageStack(size, size);
+        double[] emission = {525, 600};
+        // planes[c][z] holds frames x 9 planes, phases fastest
         float[][][][] planes = new float[channels][slices][][];
         for (int c = 0; c < channels; c++)
             for (int z = 0; z < slices; z++) {
-                RawSim sim = new RawSim();
-                sim.size = size;
-                sim.seed = 11 + c;
-                sim.angle0 = 0.3 + 0.2 * c;
-                sim.psfSigmaPx = c == 0 ? 1.14 : 1.3;
-                sim.defocusSigmaPx = slices > 1 && z != 1 ? 2.5 : 0;
-                planes[c][z] = sim.frame(order);
+                double em = emission[c % 2];
+                SimulationSettings.Builder b = SimulationSettings.builder().size(size).optics(1.49, em, PIXEL_UM * 1000)
+                        .kCyclesPerPx(ResolutionTable.expectedPatternCyclesPerPx(Lens.TIRF_100X, em, SlmMode.SIM))
+                        .directionsDeg(17 + 11 * c, 77 + 11 * c, 137 + 11 * c).peakPhotons(1000).frames(frames).bleaching(0.03)
+                        .seed(11 + c);
+                // Slices other than z = 1 drown in out-of-focus haze, so z = 1 is the sharpest.
+                if (slices > 1 && z != 1) b.outOfFocus(2.0);
+                planes[c][z] = Simulator.simulate(b.build()).rawPlanes();
             }
         for (int t = 0; t < frames; t++)
             for (int z = 0; z < slices; z++)
                 for (int k = 0; k < 9; k++)
                     for (int c = 0; c < channels; c++) {
-                        float[] p = planes[c][z][k];
-                        short[] s = new short[p.length];
-                        // a little bleaching over time, so frames differ
-                        double f = Math.pow(0.97, t);
-                        for (int i = 0; i < p.length; i++) s[i] = (short) Math.min(65535, Math.round(100 + (p[i] - 100) * f));
-                        st.addSlice("c" + c + " z" + z + " p" + k + " t" + t, new ShortProcessor(size, size, s, null));
+                        float[] p = planes[c][z][t * 9 + indexInFile(order, k)];
+                        short[] px = new short[p.length];
+                        for (int i = 0; i < p.length; i++) px[i] = (short) Math.max(0, Math.min(65535, Math.round(p[i])));
+                        st.addSlice("c" + c + " z" + z + " p" + k + " t" + t, new ShortProcessor(size, size, px, null));
                     }
         ImagePlus imp = new ImagePlus(title, st);
         imp.setDimensions(channels, slices * 9, frames);
