@@ -27,6 +27,8 @@ import java.util.stream.IntStream;
  */
 public final class IlluminationEstimator {
     private static final double OTF_MASK = 0.02;
+    /** Raw frequencies beyond this (cycles/px) are left out of the phase fit: aliasing would bias it. */
+    private static final double ALIAS_GUARD = 0.46;
     /** Measured steps within this of equidistant (rad) are taken as equidistant. */
     private static final double EQUIDISTANT_TOLERANCE = 0.1;
 
@@ -131,7 +133,7 @@ public final class IlluminationEstimator {
 
         static double[] taper(int len) {
             double[] t = new double[len];
-            int edge = Math.max(8, len / 10);
+            int edge = Math.max(6, len / 16);
             for (int i = 0; i < len; i++) {
                 int d = Math.min(i, len - 1 - i);
                 t[i] = d >= edge ? 1 : 0.5 - 0.5 * Math.cos(Math.PI * (d + 0.5) / edge);
@@ -228,6 +230,7 @@ public final class IlluminationEstimator {
             double kx, ky, contrast, modulation;
             double[] phases;
             float[] q; // conj(a) * b on the 2x grid
+            float[] template; // +1 band predicted from the zero order moved to k, on the raw grid
 
             AngleResult(int angle) { this.angle = angle; }
 
@@ -253,8 +256,25 @@ public final class IlluminationEstimator {
                     if (Math.hypot((kx - kx1) * n, (ky - ky1) * m) > 0.5) { kx = kx1; ky = ky1; }
                     fitPhasesAndModulation();
                 }
+                removeRefinementBias();
                 q = null;
                 return this;
+            }
+
+            /**
+             * The correlation peak sits slightly off k because the overlap of the two bands' OTFs
+             * grows towards smaller |k|. Refining on a noise-free model band, the zero order moved to
+             * exactly the current k, measures that offset; subtracting it removes the bias.
+             */
+            void removeRefinementBias() {
+                double k0x = kx, k0y = ky;
+                buildProduct(a2, toDoubleGrid(otfWeighted(template)));
+                refine();
+                double bx = kx - k0x, by = ky - k0y;
+                kx = k0x - bx;
+                ky = k0y - by;
+                if (Math.hypot(bx * n, by * m) > 0.25) { kx = k0x; ky = k0y; return; } // not a small bias: keep the measurement
+                fitPhasesAndModulation();
             }
 
             double maxStepDeviation(double[] nominal) {
@@ -434,9 +454,11 @@ public final class IlluminationEstimator {
                         int i = v * n + u;
                         c0k[2 * i] = shifted[s];
                         c0k[2 * i + 1] = shifted[s + 1];
-                        double hs = optics.otf(Spectra.frequency(u, n) - kx, Spectra.frequency(v, m) - ky);
+                        double fx = Spectra.frequency(u, n), fy = Spectra.frequency(v, m);
+                        double hs = optics.otf(fx - kx, fy - ky);
                         double h0 = otf[i];
-                        wk[i] = hs > OTF_MASK && h0 > OTF_MASK ? (float) hs : 0f;
+                        boolean aliased = Math.max(Math.abs(fx), Math.abs(fy)) > ALIAS_GUARD;
+                        wk[i] = hs > OTF_MASK && h0 > OTF_MASK && !aliased ? (float) hs : 0f;
                     }
                 // Templates of the +1 and -1 bands predicted from the zero order moved by +k and -k.
                 // Fitting both at once per image keeps the -1 band from biasing each image's phase.
@@ -448,6 +470,8 @@ public final class IlluminationEstimator {
                         double h0 = otf[i];
                         if (h0 <= OTF_MASK) continue;
                         double fx = Spectra.frequency(u, n), fy = Spectra.frequency(v, m);
+                        // Near the camera's Nyquist frequency the raw data are aliased when the OTF reaches past it.
+                        if (Math.max(Math.abs(fx), Math.abs(fy)) > ALIAS_GUARD) continue;
                         double hm = optics.otf(fx - kx, fy - ky), hp = optics.otf(fx + kx, fy + ky);
                         double w = 1;
                         boolean any = false;
@@ -466,6 +490,7 @@ public final class IlluminationEstimator {
                         }
                         wt[i] = any ? (float) w : 0f;
                     }
+                template = tp;
                 double[] ph = AngleParameters.equidistantPhases(0, nP);
                 float[] zeroOrder = new float[2 * nm];
                 for (int p = 0; p < nP; p++) {
@@ -473,11 +498,17 @@ public final class IlluminationEstimator {
                     for (int i = 0; i < 2 * nm; i++) zeroOrder[i] += s[i] / nP;
                 }
                 for (int iter = 0; iter < 3; iter++) {
-                    for (int p = 0; p < nP; p++) ph[p] = imagePhase(spec[angle * nP + p], zeroOrder, tp, tm, wt);
+                    double sigma = 0;
+                    for (int p = 0; p < nP; p++) {
+                        double[] r = imagePhase(spec[angle * nP + p], zeroOrder, tp, tm, wt);
+                        ph[p] = r[0];
+                        sigma = Math.max(sigma, r[1]);
+                    }
                     // Per-image phases only when the steps really differ from equidistant: otherwise the
                     // equidistant fit, which pools all images of the angle, is the more precise estimate.
                     double[] eq = equidistantFit(ph);
-                    if (!settings.perImagePhases() || !separable(ph) || maxDeviation(ph, eq) < EQUIDISTANT_TOLERANCE) ph = eq;
+                    double tolerance = Math.max(EQUIDISTANT_TOLERANCE, 3 * sigma);
+                    if (!settings.perImagePhases() || !separable(ph) || maxDeviation(ph, eq) < tolerance) ph = eq;
                     BandSeparation sep = BandSeparation.forPhases(ph);
                     java.util.Arrays.fill(zeroOrder, 0f);
                     for (int p = 0; p < nP; p++) {
@@ -520,8 +551,8 @@ public final class IlluminationEstimator {
              * Phase of one raw image: least-squares fit of (image - zero order) = z P + w M over the
              * frequencies where the templates exist, with z = (m/2) e^{i phi} and w = (m/2) e^{-i phi}.
              */
-            double imagePhase(float[] s, float[] zeroOrder, float[] tp, float[] tm, float[] wt) {
-                double app = 0, amm = 0, apmR = 0, apmI = 0, bpR = 0, bpI = 0, bmR = 0, bmI = 0;
+            double[] imagePhase(float[] s, float[] zeroOrder, float[] tp, float[] tm, float[] wt) {
+                double app = 0, amm = 0, apmR = 0, apmI = 0, bpR = 0, bpI = 0, bmR = 0, bmI = 0, w2pp = 0, w2mm = 0;
                 for (int i = 0; i < wt.length; i++) {
                     double w = wt[i];
                     if (w == 0) continue;
@@ -529,6 +560,8 @@ public final class IlluminationEstimator {
                     double pr = tp[2 * i], pi = tp[2 * i + 1], mr = tm[2 * i], mi = tm[2 * i + 1];
                     app += w * (pr * pr + pi * pi);
                     amm += w * (mr * mr + mi * mi);
+                    w2pp += w * w * (pr * pr + pi * pi);
+                    w2mm += w * w * (mr * mr + mi * mi);
                     apmR += w * (pr * mr + pi * mi);   // conj(p) m
                     apmI += w * (pr * mi - pi * mr);
                     bpR += w * (pr * xr + pi * xi);    // conj(p) x
@@ -550,8 +583,12 @@ public final class IlluminationEstimator {
                     wr = amm > 0 ? bmR / amm : 0;
                     wi = amm > 0 ? bmI / amm : 0;
                 }
-                // z and conj(w) both estimate (m/2) e^{i phi}.
-                return Math.atan2(zi - wi, zr + wr);
+                // z and conj(w) both estimate (m/2) e^{i phi}. Phase uncertainty from the noise of the
+                // image's spectrum propagated through the weighted fit (the templates' own noise ignored).
+                double varZ = (app > 0 ? w2pp / (app * app) : 0) + (amm > 0 ? w2mm / (amm * amm) : 0);
+                double amp = Math.hypot(zr + wr, zi - wi);
+                double sigma = amp > 0 ? Math.sqrt(noisePerBin * varZ / 2) / amp * 2 : Math.PI;
+                return new double[] {Math.atan2(zi - wi, zr + wr), sigma};
             }
 
             double maxDeviation(double[] a, double[] b) {

@@ -21,7 +21,7 @@ class EstimatorAccuracyTest {
 
     @ParameterizedTest(name = "{0} {1}px")
     @CsvSource({
-        "tirf100x, 256", "tirf100x, 512",
+        "tirf100x, 128", "tirf100x, 256", "tirf100x, 512",
         "water60x, 128", "water60x, 256", "water60x, 512",
         "nyquist, 256", "nyquist, 512"})
     void recoversKPhaseAndModulationAtHighPhotonCounts(String preset, int size) {
@@ -31,17 +31,16 @@ class EstimatorAccuracyTest {
     }
 
     /**
-     * 128 px TIRF-SIM: the pattern lies beyond the widefield cutoff, so only the small overlap of the
-     * bands carries it; the bounds are relaxed to 0.08 bins and 0.25 rad here (measured 0.05 bins,
-     * 0.23 rad for one image; the other 8 are within 0.1 rad). The near-Nyquist
-     * preset at 128 px is a known failure (the peak lands one bin off) and is not claimed.
+     * 128 px near the camera's Nyquist frequency: the OTF reaches past Nyquist, so the raw data are
+     * aliased at the edge of the spectrum and a small field leaves few bins to fit; phases are held
+     * to 0.25 rad here (measured: 8 of 9 images within 0.04 rad, the worst 0.19 rad).
      */
-    @ParameterizedTest(name = "tirf100x 128px")
-    @CsvSource({"tirf100x, 128"})
-    void recoversTirfPatternOnASmallField(String preset, int size) {
+    @ParameterizedTest(name = "nyquist 128px")
+    @CsvSource({"nyquist, 128"})
+    void recoversNearNyquistPatternOnASmallField(String preset, int size) {
         SimulatedStack s = Simulator.simulate(SimulationSettings.preset(preset).size(size).peakPhotons(5000).seed(size + preset.hashCode()).build());
         IlluminationParameters est = IlluminationEstimator.estimate(s.frame(0), s.optics(), s.cameraOffset(), EstimationSettings.DEFAULT);
-        assertMatches(s, est, size, 0.08, 0.25, 0.1);
+        assertMatches(s, est, size, 0.05, 0.25, 0.1);
     }
 
     @ParameterizedTest(name = "{0} at 100 photons")
