@@ -5,7 +5,7 @@ import org.lagsim.optics.Optics;
 
 import java.util.Random;
 
-/** Small synthetic images for the RL and sectioning tests, independent of the simulator. */
+/** Small synthetic images and measures for the RL, sectioning and filter-scheme tests. */
 final class FilterFixtures {
     private FilterFixtures() {}
 
@@ -94,21 +94,6 @@ final class FilterFixtures {
                 oo += o * o;
             }
         return ot / oo;
-    }
-
-    /**
-     * Relative RMS error |a out - truth| / |truth| after the best scale a, without a border margin:
-     * reconstructions differ in their intensity units, not in what the comparison should judge.
-     */
-    static double scaledError(float[] out, float[] truth, int n, int margin) {
-        double a = fitScale(out, truth, n, margin), e = 0, t = 0;
-        for (int i = margin; i < n - margin; i++)
-            for (int j = margin; j < n - margin; j++) {
-                double d = a * out[i * n + j] - truth[i * n + j];
-                e += d * d;
-                t += (double) truth[i * n + j] * truth[i * n + j];
-            }
-        return Math.sqrt(e / t);
     }
 
     /** Energy of an n x n image's spectrum inside discs of the given radius (bins) around the given bins and their mirrors. */
