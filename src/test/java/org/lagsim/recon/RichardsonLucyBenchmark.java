@@ -4,16 +4,19 @@ import org.lagsim.optics.Optics;
 
 import java.util.Arrays;
 import java.util.Locale;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.Future;
 
 /**
  * Prints the median time of RL deconvolution (5 steps) on one thread for the sizes a
- * reconstruction uses: raw planes (RL in) at 256 and 512 px, the 2x output (RL out) at 512 and
- * 1024 px. Not a test; run: java -cp target/test-classes:target/classes:&lt;deps&gt; org.lagsim.recon.RichardsonLucyBenchmark
+ * reconstruction uses: raw planes (RL in) at 256 and 512 px, the 2x output (RL out) at 1000 and
+ * 1024 px; then RL in for a whole 512 frame (9 planes) on 1 and 2 threads. Not a test; run: java -cp target/test-classes:target/classes:&lt;deps&gt; org.lagsim.recon.RichardsonLucyBenchmark
  */
 public final class RichardsonLucyBenchmark {
     private RichardsonLucyBenchmark() {}
 
-    public static void main(String[] args) {
+    public static void main(String[] args) throws Exception {
         int steps = args.length > 0 ? Integer.parseInt(args[0]) : 5;
         Optics optics = new Optics(1.49, 525, 65);
         for (int size : new int[] {256, 512, 1000, 1024}) {
@@ -32,6 +35,28 @@ public final class RichardsonLucyBenchmark {
             Arrays.sort(t);
             System.out.printf(Locale.ROOT, "RL %d steps, %dx%d, 1 thread: median %.1f ms (min %.1f ms)%n",
                     steps, size, size, t[reps / 2] / 1e6, t[0] / 1e6);
+        }
+        int size = 512;
+        float[] otf = FilterFixtures.otfGrid(optics, size, size);
+        RichardsonLucy rl = new RichardsonLucy(size, size, otf);
+        float[][] planes = new float[9][];
+        for (int i = 0; i < 9; i++) planes[i] = FilterFixtures.convolve(FilterFixtures.beads(size, size, size, 2 + i), otf, size, size);
+        for (int threads : new int[] {1, 2}) {
+            ExecutorService pool = Executors.newFixedThreadPool(threads);
+            long[] t = new long[9];
+            for (int r = 0; r < t.length + 2; r++) {
+                long t0 = System.nanoTime();
+                Future<?>[] f = new Future<?>[9];
+                for (int i = 0; i < 9; i++) {
+                    float[] p = planes[i];
+                    f[i] = pool.submit(() -> rl.deconvolve(p, steps));
+                }
+                for (Future<?> x : f) x.get();
+                if (r >= 2) t[r - 2] = System.nanoTime() - t0;
+            }
+            pool.shutdown();
+            Arrays.sort(t);
+            System.out.printf(Locale.ROOT, "RL in, 9 planes of 512x512, %d steps, %d thread(s): median %.0f ms per frame%n", steps, threads, t[t.length / 2] / 1e6);
         }
     }
 }
