@@ -9,9 +9,9 @@ import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
 
 /**
- * Prints the median time of RL deconvolution (5 steps) on one thread for the sizes a
- * reconstruction uses: raw planes (RL in) at 256 and 512 px, the 2x output (RL out) at 1000 and
- * 1024 px; then RL in for a whole 512 frame (9 planes) on 1 and 2 threads. Not a test; run: java -cp target/test-classes:target/classes:&lt;deps&gt; org.lagsim.recon.RichardsonLucyBenchmark
+ * Prints the median time of RL deconvolution (5 steps) on one thread: at 256, 512 and 1024 px,
+ * and at the sizes the plan uses for a 512 px field (raw planes padded to paddedSize(512) for RL
+ * in, twice that for RL out); then RL in for a whole padded 512 frame (9 planes) on 1 and 2 threads. Not a test; run: java -cp target/test-classes:target/classes:&lt;deps&gt; org.lagsim.recon.RichardsonLucyBenchmark
  */
 public final class RichardsonLucyBenchmark {
     private RichardsonLucyBenchmark() {}
@@ -19,7 +19,8 @@ public final class RichardsonLucyBenchmark {
     public static void main(String[] args) throws Exception {
         int steps = args.length > 0 ? Integer.parseInt(args[0]) : 5;
         Optics optics = new Optics(1.49, 525, 65);
-        for (int size : new int[] {256, 512, 1000, 1024}) {
+        int padded = org.lagsim.fourier.Spectra.paddedSize(512);
+        for (int size : new int[] {256, 512, padded, 1024, 2 * padded}) {
             float[] otf = FilterFixtures.otfGrid(optics, size, size);
             float[] data = FilterFixtures.convolve(FilterFixtures.beads(size, size, size, 1), otf, size, size);
             for (int i = 0; i < data.length; i++) data[i] += 5;
@@ -36,7 +37,7 @@ public final class RichardsonLucyBenchmark {
             System.out.printf(Locale.ROOT, "RL %d steps, %dx%d, 1 thread: median %.1f ms (min %.1f ms)%n",
                     steps, size, size, t[reps / 2] / 1e6, t[0] / 1e6);
         }
-        int size = 512;
+        int size = padded;
         float[] otf = FilterFixtures.otfGrid(optics, size, size);
         RichardsonLucy rl = new RichardsonLucy(size, size, otf);
         float[][] planes = new float[9][];
@@ -56,7 +57,7 @@ public final class RichardsonLucyBenchmark {
             }
             pool.shutdown();
             Arrays.sort(t);
-            System.out.printf(Locale.ROOT, "RL in, 9 planes of 512x512, %d steps, %d thread(s): median %.0f ms per frame%n", steps, threads, t[t.length / 2] / 1e6);
+            System.out.printf(Locale.ROOT, "RL in, 9 planes of %dx%d, %d steps, %d thread(s): median %.0f ms per frame%n", size, size, steps, threads, t[t.length / 2] / 1e6);
         }
     }
 }
