@@ -62,8 +62,12 @@ public final class Spectra {
         return out;
     }
 
-    /** Transform size for a field of n pixels: room for a smooth margin of about 6 %, at least 16 px. */
+    /**
+     * Transform size for a field of n pixels: room for a smooth margin of about 4 %, at least 16 px,
+     * rounded up to a size JTransforms handles fast (2^a 3^b 5^c; e.g. 512 -> 540, whose 2x grid
+     * 1080 transforms faster per pixel than 576's 1152).
+     */
     public static int paddedSize(int n) {
-        return Fft2D.smoothSize(n + Math.max(16, (int) Math.round(0.06 * n)));
+        return Fft2D.smoothSize(n + Math.max(16, (int) Math.round(0.04 * n)));
     }
 }

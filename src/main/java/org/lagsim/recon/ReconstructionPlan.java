@@ -147,14 +147,34 @@ public final class ReconstructionPlan {
      * the optical-sectioning notch around the band's own origin when OTF attenuation is on.
      */
     private double weightedOtf(double fx, double fy, double fc) {
-        double o = optics.otf(fx, fy);
+        double o = dataOtf(fx, fy);
         if (o == 0 || !filters.attenuation()) return o;
-        double dUm = optics.toPerUm(Math.sqrt(fx * fx + fy * fy));
-        double fwhm = filters.attFwhm();
-        return o * (1 - filters.attStrength() * Math.exp(-4 * Math.log(2) * dUm * dUm / (fwhm * fwhm)));
+        return o * notch(fx, fy);
     }
 
-    /** Sum over all bands of |weighted OTF|^2 at each 2x-grid frequency (the Wiener denominator without w^2). */
+    /**
+     * Transfer function of the bands as they enter the Wiener stage: the detection OTF, or after RL
+     * in its linearised effect (the raw images are already partly deconvolved; weighting them with
+     * the plain OTF again would deconvolve twice).
+     */
+    private double dataOtf(double fx, double fy) {
+        double o = optics.otf(fx, fy);
+        return filters.scheme().rlIn() ? RichardsonLucy.linearTransfer(o, filters.rlSteps()) : o;
+    }
+
+    /** Optical-sectioning notch around a band's own origin: 1 - strength exp(-4 ln2 d^2 / FWHM^2), d in 1/um. */
+    private double notch(double fx, double fy) {
+        double dUm = optics.toPerUm(Math.sqrt(fx * fx + fy * fy));
+        double fwhm = filters.attFwhm();
+        return 1 - filters.attStrength() * Math.exp(-4 * Math.log(2) * dUm * dUm / (fwhm * fwhm));
+    }
+
+    /**
+     * Sum over all bands of (weighted OTF) x (band OTF) at each 2x-grid frequency: the Wiener
+     * denominator without w^2. With attenuation this keeps the in-focus transfer flat (the notch
+     * enters once, as a weight) while the unmodulated out-of-focus light, present only in the zero
+     * order near its origin, is weighted down.
+     */
     private float[] denominator() {
         double fc = optics.cutoffCyclesPerPx();
         float[] den = new float[w2 * h2];
@@ -163,13 +183,11 @@ public final class ReconstructionPlan {
             double gy = Fft2D.signedIndex(v, h2) / (double) hp;
             for (int u = 0; u < w2; u++) {
                 double gx = Fft2D.signedIndex(u, w2) / (double) wp;
-                double o0 = weightedOtf(gx, gy, fc);
-                double s = nA * o0 * o0;
+                double s = nA * weightedOtf(gx, gy, fc) * dataOtf(gx, gy);
                 for (int a = 0; a < nA; a++) {
                     AngleParameters ap = params.angle(a);
-                    double op = weightedOtf(gx + ap.kx(), gy + ap.ky(), fc);
-                    double om = weightedOtf(gx - ap.kx(), gy - ap.ky(), fc);
-                    s += op * op + om * om;
+                    double px = gx + ap.kx(), py = gy + ap.ky(), mx = gx - ap.kx(), my = gy - ap.ky();
+                    s += weightedOtf(px, py, fc) * dataOtf(px, py) + weightedOtf(mx, my, fc) * dataOtf(mx, my);
                 }
                 den[v * w2 + u] = (float) s;
             }
