@@ -27,6 +27,8 @@ import java.util.stream.IntStream;
  */
 public final class IlluminationEstimator {
     private static final double OTF_MASK = 0.02;
+    /** Angles whose |k| differs from the others by more than this fraction are searched again. */
+    private static final double KMAG_TOLERANCE = 0.08;
     /** Raw frequencies beyond this (cycles/px) are left out of the phase fit: aliasing would bias it. */
     private static final double ALIAS_GUARD = 0.46;
     /** Measured steps within this of equidistant (rad) are taken as equidistant. */
@@ -192,7 +194,9 @@ public final class IlluminationEstimator {
             if (nA < 2) return;
             double[] mags = new double[nA];
             for (int a = 0; a < nA; a++) mags[a] = res[a].kMag();
-            // Reference |k|: the mean of the largest group of angles that agree within 4 %, ties broken by peak contrast.
+            // Reference |k|: the mean of the largest group of angles that agree within 8 %, ties broken by peak contrast.
+            // Real instruments differ by a few percent between angles (5 % in the B-SIM data), so only a larger
+            // disagreement means a wrong peak.
             double median = mags[0];
             int bestGroup = -1;
             double bestContrast = -1;
@@ -200,18 +204,18 @@ public final class IlluminationEstimator {
                 int group = 0;
                 double sum = 0, con = 0;
                 for (int b = 0; b < nA; b++)
-                    if (Math.abs(mags[b] - mags[a]) <= 0.04 * mags[a]) { group++; sum += mags[b]; con += res[b].contrast; }
+                    if (Math.abs(mags[b] - mags[a]) <= KMAG_TOLERANCE * mags[a]) { group++; sum += mags[b]; con += res[b].contrast; }
                 if (group > bestGroup || (group == bestGroup && con > bestContrast)) { bestGroup = group; bestContrast = con; median = sum / group; }
             }
             for (int a = 0; a < nA; a++) {
-                boolean badMag = Math.abs(mags[a] - median) > 0.04 * median;
+                boolean badMag = Math.abs(mags[a] - median) > KMAG_TOLERANCE * median;
                 boolean badDir = false;
                 for (int b = 0; b < nA; b++)
                     if (b != a && lineAngleDeg(res[a].angle(), res[b].angle()) < 20 && res[a].contrast <= res[b].contrast) badDir = true;
                 if (!badMag && !badDir) continue;
                 List<Double> others = new ArrayList<>();
                 for (int b = 0; b < nA; b++) if (b != a) others.add(res[b].angle());
-                AngleResult again = new AngleResult(a).searchAndFit(median * 0.97, median * 1.03, others);
+                AngleResult again = new AngleResult(a).searchAndFit(median * (1 - KMAG_TOLERANCE), median * (1 + KMAG_TOLERANCE), others);
                 notes.add(String.format(Locale.ROOT, "angle %d: |k| %.4f cycles/px %s; searched again near |k| %.4f and found %.4f at %.1f deg (peak contrast %.1f -> %.1f)",
                         a + 1, mags[a], badMag ? "disagreed with the other angles" : "pointed like another angle", median,
                         again.kMag(), Math.toDegrees(again.angle()), res[a].contrast, again.contrast));
