@@ -89,6 +89,10 @@ public final class Main {
         } catch (UnsupportedOperationException e) {
             err.println("error: " + e.getMessage() + ": this build does not have that part yet");
             return CliException.INPUT;
+        } catch (RuntimeException e) {
+            err.println("error: unexpected failure, please report it with the command line: " + e);
+            e.printStackTrace(err);
+            return CliException.INPUT;
         } catch (OutOfMemoryError e) {
             err.println("error: out of memory: give Java more with java -Xmx8g -jar ..., or use fewer --threads");
             return CliException.INPUT;

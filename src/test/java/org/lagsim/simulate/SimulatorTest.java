@@ -161,6 +161,28 @@ class SimulatorTest {
     }
 
     @Test
+    void phaseStepErrorsAndExplicitParametersAreHonoured() {
+        SimulatedStack s = Simulator.simulate(SimulationSettings.preset("water60x").size(64).phaseStepErrorRad(0.3)
+                .exactDirectionsDeg(0, 60, 120).modulation(0.9, 0.7, 0.5).seed(12).build());
+        double maxDeviation = 0;
+        for (int a = 0; a < 3; a++) {
+            AngleParameters p = s.parameters().angle(a);
+            assertEquals(60 * a, Math.toDegrees(p.angleRad()), 1e-9);
+            assertEquals(0.9 - 0.2 * a, p.modulation(), 1e-12);
+            for (int n = 1; n < 3; n++) {
+                double dev = Math.abs(p.phase(n) - p.phase(n - 1) - 2 * Math.PI / 3);
+                assertTrue(dev <= 0.6 + 1e-12, "step deviation " + dev);
+                maxDeviation = Math.max(maxDeviation, dev);
+            }
+        }
+        assertTrue(maxDeviation > 0.05, "steps are not equidistant");
+        double[][] ph = {{0, 2, 4}, {1, 2, 3}, {0.5, 2.5, 4.5}};
+        SimulatedStack e = Simulator.simulate(SimulationSettings.preset("water60x").size(64).phases(ph).seed(12).build());
+        assertArrayEquals(ph[1], e.parameters().angle(1).phases());
+        assertEquals(9, e.frame(0).nPlanes());
+    }
+
+    @Test
     void invalidSettingsAreRejectedWithTheReason() {
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
                 () -> SimulationSettings.preset("tirf100x").optics(5, 525, 65).build());
