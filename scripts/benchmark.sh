@@ -5,6 +5,6 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build="${LAGSIM_BUILD_DIR:-target}"
-mvn -q -DskipTests -Dlagsim.buildDir="$build" package
+mvn -q -DskipTests -Dlagsim.skipUnitTests=true -Dlagsim.buildDir="$build" package
 # A large fixed heap keeps garbage-collector resizing out of the timings (1024 px series need about 1 GB).
 exec java -Xms3g -Xmx3g -Djava.awt.headless=true -jar "$build/LAG_SIM-0.1.0-cli.jar" benchmark "$@"

@@ -9,7 +9,7 @@ out="${1:-demo-output}"
 jar="$build/LAG_SIM-0.1.0-cli.jar"
 
 echo "== building $jar"
-mvn -q -DskipTests -Dlagsim.buildDir="$build" package
+mvn -q -DskipTests -Dlagsim.skipUnitTests=true -Dlagsim.buildDir="$build" package
 run() { java -Djava.awt.headless=true -jar "$jar" "$@"; }
 
 echo "== simulating a tirf100x stack (256 x 256 px, 9 raw images) into $out/"
