@@ -12,6 +12,7 @@ import org.lagsim.simulate.SimulationSettings;
 import org.lagsim.simulate.Simulator;
 
 import java.io.PrintStream;
+import java.lang.management.ManagementFactory;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
@@ -47,6 +48,7 @@ final class Benchmark {
         out.printf(Locale.ROOT, "LAG SIM benchmark: Java %s, %d cores, max heap %d MB%n", System.getProperty("java.version"),
                 Runtime.getRuntime().availableProcessors(), Runtime.getRuntime().maxMemory() >> 20);
         out.printf(Locale.ROOT, "preset %s, %d frames per series, %d repetitions after %d warm-up runs; %s%n", preset, frames, reps, warmup, filters);
+        out.println(load("start"));
         List<String> ratios = new ArrayList<>();
         for (int size : sizes) {
             long t0 = System.nanoTime();
@@ -78,11 +80,21 @@ final class Benchmark {
                 ratios.add(String.format(Locale.ROOT, "%4d px: %d threads vs %d: %.2fx faster per frame (%.1f vs %.1f ms)",
                         size, threads[k], threads[0], medians[0] / medians[k], medians[k], medians[0]));
         }
+        out.println();
+        out.println(load("end"));
         if (!ratios.isEmpty()) {
             out.println();
             out.println("speed-up:");
             for (String r : ratios) out.println("  " + r);
         }
+    }
+
+    /** Other processes share the cores: a load above zero at the start or end means the timings are pessimistic. */
+    private static String load(String when) {
+        double l = ManagementFactory.getOperatingSystemMXBean().getSystemLoadAverage();
+        return l < 0 ? "system load average unknown" : String.format(Locale.ROOT,
+                "system load average at %s: %.2f on %d cores (timings are only clean when other work is near 0)", when, l,
+                Runtime.getRuntime().availableProcessors());
     }
 
     /** Wall times in ms of the timed runs, sorted. */
