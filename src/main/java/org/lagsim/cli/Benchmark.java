@@ -17,6 +17,7 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import java.util.Locale;
+import java.util.concurrent.ExecutorService;
 
 /**
  * Times estimation and per-frame reconstruction on simulated time series at several field sizes
@@ -71,7 +72,14 @@ final class Benchmark {
             double[] medians = new double[threads.length];
             for (int k = 0; k < threads.length; k++) {
                 int nt = threads[k];
-                double[] tr = time(warmup, reps, () -> Main.reconstructAll(plan, series, bg, nt));
+                // One pool for warm-up and timed runs, as in a long time series: its workers keep their FFT plans.
+                ExecutorService pool = Main.pool(nt);
+                double[] tr;
+                try {
+                    tr = time(warmup, reps, () -> Main.reconstructAll(plan, series, bg, pool));
+                } finally {
+                    pool.shutdownNow();
+                }
                 for (int i = 0; i < tr.length; i++) tr[i] /= frames;
                 medians[k] = median(tr);
                 out.println(line("reconstruction per frame, " + nt + " thread" + (nt == 1 ? "" : "s"), size, tr, "ms", reps));

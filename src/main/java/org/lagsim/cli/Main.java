@@ -335,13 +335,30 @@ public final class Main {
         out.println("wrote " + output + " (" + plan.outputWidth() + "x" + plan.outputHeight() + " px, " + result.length + " planes, 32-bit)");
     }
 
-    /** Reconstructs every frame with one plan, frames in parallel on daemon threads (a stuck worker never holds the JVM). */
+    /** Reconstructs every frame with one plan, frames in parallel. */
     static float[][] reconstructAll(ReconstructionPlan plan, List<SimFrame> frames, double background, int threads) {
-        ExecutorService pool = Executors.newFixedThreadPool(Math.min(threads, frames.size()), r -> {
+        ExecutorService pool = pool(Math.min(threads, frames.size()));
+        try {
+            return reconstructAll(plan, frames, background, pool);
+        } finally {
+            pool.shutdownNow();
+        }
+    }
+
+    /** Daemon threads, so a stuck worker never holds the JVM open after main returns. */
+    static ExecutorService pool(int threads) {
+        return Executors.newFixedThreadPool(threads, r -> {
             Thread t = new Thread(r, "lagsim-recon");
             t.setDaemon(true);
             return t;
         });
+    }
+
+    /**
+     * Reconstructs every frame on the given pool; reusing one pool keeps each worker's FFT plans
+     * (cached per thread) warm across calls.
+     */
+    static float[][] reconstructAll(ReconstructionPlan plan, List<SimFrame> frames, double background, ExecutorService pool) {
         try {
             List<Future<float[]>> futures = new ArrayList<>();
             for (SimFrame f : frames) futures.add(pool.submit(() -> plan.reconstruct(f, background)));
@@ -356,8 +373,6 @@ public final class Main {
             if (c instanceof RuntimeException) throw (RuntimeException) c;
             if (c instanceof Error) throw (Error) c;
             throw new IllegalStateException(c);
-        } finally {
-            pool.shutdownNow();
         }
     }
 
