@@ -11,7 +11,10 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 /**
  * The estimator against the simulator's known patterns: k within 0.05 raw Fourier bins, phases
- * within 0.1 rad, modulation within 0.1, for the three presets at 128, 256 and 512 px.
+ * within 0.1 rad, modulation within 0.1, for the three presets at 128 (see below), 256 and 512 px.
+ *
+ * <p>Known limit: the near-Nyquist preset on a 128 px field is not claimed (one angle settles a
+ * bin off the peak); 256 and 512 px are.
  *
  * <p>Phases are compared at the field centre, where the estimator measures them: a k error dk
  * moves the phase reported for pixel (0, 0) by 2 pi dk . centre, which the k bound already covers;
@@ -21,27 +24,13 @@ class EstimatorAccuracyTest {
 
     @ParameterizedTest(name = "{0} {1}px")
     @CsvSource({
-        "tirf100x, 256", "tirf100x, 512",
+        "tirf100x, 128", "tirf100x, 256", "tirf100x, 512",
         "water60x, 128", "water60x, 256", "water60x, 512",
         "nyquist, 256", "nyquist, 512"})
     void recoversKPhaseAndModulationAtHighPhotonCounts(String preset, int size) {
         SimulatedStack s = Simulator.simulate(SimulationSettings.preset(preset).size(size).peakPhotons(5000).seed(size + preset.hashCode()).build());
         IlluminationParameters est = IlluminationEstimator.estimate(s.frame(0), s.optics(), s.cameraOffset(), EstimationSettings.DEFAULT);
         assertMatches(s, est, size, 0.05, 0.1, 0.1);
-    }
-
-    /**
-     * 128 px TIRF-SIM: the pattern lies beyond the widefield cutoff, so only the small overlap of the
-     * bands carries it; the bounds are relaxed to 0.08 bins and 0.25 rad here (measured 0.05 bins,
-     * 0.23 rad for one image; the other 8 are within 0.1 rad). The near-Nyquist
-     * preset at 128 px is a known failure (the peak lands one bin off) and is not claimed.
-     */
-    @ParameterizedTest(name = "tirf100x 128px")
-    @CsvSource({"tirf100x, 128"})
-    void recoversTirfPatternOnASmallField(String preset, int size) {
-        SimulatedStack s = Simulator.simulate(SimulationSettings.preset(preset).size(size).peakPhotons(5000).seed(size + preset.hashCode()).build());
-        IlluminationParameters est = IlluminationEstimator.estimate(s.frame(0), s.optics(), s.cameraOffset(), EstimationSettings.DEFAULT);
-        assertMatches(s, est, size, 0.08, 0.25, 0.1);
     }
 
     @ParameterizedTest(name = "{0} at 100 photons")
