@@ -12,10 +12,12 @@ import org.lagsim.simulate.SimulationSettings;
 import org.lagsim.simulate.Simulator;
 
 import java.io.PrintStream;
+import java.lang.management.ManagementFactory;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import java.util.Locale;
+import java.util.concurrent.ExecutorService;
 
 /**
  * Times estimation and per-frame reconstruction on simulated time series at several field sizes
@@ -47,6 +49,7 @@ final class Benchmark {
         out.printf(Locale.ROOT, "LAG SIM benchmark: Java %s, %d cores, max heap %d MB%n", System.getProperty("java.version"),
                 Runtime.getRuntime().availableProcessors(), Runtime.getRuntime().maxMemory() >> 20);
         out.printf(Locale.ROOT, "preset %s, %d frames per series, %d repetitions after %d warm-up runs; %s%n", preset, frames, reps, warmup, filters);
+        out.println(load("start"));
         List<String> ratios = new ArrayList<>();
         for (int size : sizes) {
             long t0 = System.nanoTime();
@@ -69,7 +72,14 @@ final class Benchmark {
             double[] medians = new double[threads.length];
             for (int k = 0; k < threads.length; k++) {
                 int nt = threads[k];
-                double[] tr = time(warmup, reps, () -> Main.reconstructAll(plan, series, bg, nt));
+                // One pool for warm-up and timed runs, as in a long time series: its workers keep their FFT plans.
+                ExecutorService pool = Main.pool(nt);
+                double[] tr;
+                try {
+                    tr = time(warmup, reps, () -> Main.reconstructAll(plan, series, bg, pool));
+                } finally {
+                    pool.shutdownNow();
+                }
                 for (int i = 0; i < tr.length; i++) tr[i] /= frames;
                 medians[k] = median(tr);
                 out.println(line("reconstruction per frame, " + nt + " thread" + (nt == 1 ? "" : "s"), size, tr, "ms", reps));
@@ -78,11 +88,21 @@ final class Benchmark {
                 ratios.add(String.format(Locale.ROOT, "%4d px: %d threads vs %d: %.2fx faster per frame (%.1f vs %.1f ms)",
                         size, threads[k], threads[0], medians[0] / medians[k], medians[k], medians[0]));
         }
+        out.println();
+        out.println(load("end"));
         if (!ratios.isEmpty()) {
             out.println();
             out.println("speed-up:");
             for (String r : ratios) out.println("  " + r);
         }
+    }
+
+    /** Other processes share the cores: a load above zero at the start or end means the timings are pessimistic. */
+    private static String load(String when) {
+        double l = ManagementFactory.getOperatingSystemMXBean().getSystemLoadAverage();
+        return l < 0 ? "system load average unknown" : String.format(Locale.ROOT,
+                "system load average at %s: %.2f on %d cores (timings are only clean when other work is near 0)", when, l,
+                Runtime.getRuntime().availableProcessors());
     }
 
     /** Wall times in ms of the timed runs, sorted. */
