@@ -2,6 +2,7 @@ package org.lagsim.plugins;
 
 import ij.IJ;
 import ij.ImagePlus;
+import ij.macro.Interpreter;
 import ij.WindowManager;
 import ij.plugin.PlugIn;
 import org.lagsim.fpb.FpbExporter;
@@ -56,6 +57,11 @@ public class FpbHelperPlugin implements PlugIn {
     private static void fail(String message) {
         if (GraphicsEnvironment.isHeadless()) {
             IJ.log(FpbDialog.TITLE + ": " + message);
+            // Without a window nobody sees the message in time, so a batch macro must stop here, not carry on.
+            Interpreter macro = Interpreter.getInstance();
+            if (macro != null) {
+                macro.abortMacro();
+            }
         } else {
             IJ.error(FpbDialog.TITLE, message);
         }
