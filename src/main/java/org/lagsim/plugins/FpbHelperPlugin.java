@@ -32,8 +32,9 @@ public class FpbHelperPlugin implements PlugIn {
                 return;
             }
             IJ.log(settings.toString());
-            IJ.log(FpbImageExport.describe(imp, settings));
-            FpbExporter.Result r = export(imp, settings);
+            IJ.showStatus(FpbDialog.TITLE + ": writing " + settings.folderName() + "...");
+            FpbExporter.Result r = FpbImageExport.export(imp, settings, IJ::log);
+            IJ.showStatus(FpbDialog.TITLE + ": done in " + r.millis() + " ms");
             for (String note : r.notes()) {
                 IJ.log(note);
             }

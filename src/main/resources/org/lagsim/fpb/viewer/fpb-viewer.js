@@ -2,7 +2,8 @@
  * LAG SIM volume viewer for FPBioimage atlas folders: plain JavaScript on WebGL 2, no external files.
  * Reads the global `fpb` object (the jsonInfo.json fields) and the eight atlases beside this page.
  * URL options: ?mode=mip|composite|alpha|iso  &quality=fast|normal|high|best  &ui=0  &box=0
- *              &yaw=deg &pitch=deg &roll=deg   and a bookmark in #b=<base64url JSON>.
+ *              &yaw=deg &pitch=deg &roll=deg  &opacity= &intensity= &cutoff=
+ *              and a bookmark in #b=<base64url JSON>.
  */
 (function () {
   'use strict';
@@ -264,14 +265,16 @@
     '      vec3 p = ro + rd * (tn + float(i) * stepLen);',
     '      vec4 c = sampleVolume(p);',
     '      if (brightness(c) >= max(uCutoff, 0.002)) {',
-    '        float h = stepLen;',
+    '        float h = 2.0 * stepLen;',
     '        vec3 g = vec3(',
     '          brightness(sampleVolume(p + vec3(h, 0, 0))) - brightness(sampleVolume(p - vec3(h, 0, 0))),',
     '          brightness(sampleVolume(p + vec3(0, h, 0))) - brightness(sampleVolume(p - vec3(0, h, 0))),',
     '          brightness(sampleVolume(p + vec3(0, 0, h))) - brightness(sampleVolume(p - vec3(0, 0, h))));',
     '        float shade = 1.0;',
     '        if (length(g) > 1e-5) { shade = 0.3 + 0.7 * abs(dot(normalize(g), rd)); }',
-    '        outColor = vec4(min(c.rgb * shade * gain, 1.0), 1.0);',
+    // The surface sits where the data is still dim, so show its hue at full brightness, then shade it.
+    '        vec3 hue = c.rgb / max(max(c.r, max(c.g, c.b)), 1e-3);',
+    '        outColor = vec4(min(hue * shade * gain, 1.0), 1.0);',
     '        return;',
     '      }',
     '    }',
@@ -770,6 +773,10 @@
   if (modeIndex(params.get('mode')) >= 0) { state.mode = modeIndex(params.get('mode')); }
   if (QUALITIES[params.get('quality')]) { state.quality = params.get('quality'); }
   if (params.get('box') === '0') { state.box = false; }
+  [['opacity', 8], ['intensity', 2.5], ['cutoff', 1]].forEach(function (k) {
+    var v = Number(params.get(k[0]));
+    if (params.get(k[0]) !== null && isFinite(v)) { state[k[0]] = Math.min(k[1], Math.max(0, v)); }
+  });
   var deg = Math.PI / 180;
   ['yaw', 'pitch', 'roll'].forEach(function (k, i) {
     var v = Number(params.get(k));
