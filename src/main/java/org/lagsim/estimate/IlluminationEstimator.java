@@ -27,6 +27,8 @@ import java.util.stream.IntStream;
  */
 public final class IlluminationEstimator {
     private static final double OTF_MASK = 0.02;
+    /** Block size (2x-grid pixels) of the demodulated correlation used while refining k. */
+    private static final int BLOCK = 4;
     /** Angles whose |k| differs from the others by more than this fraction are searched again. */
     private static final double KMAG_TOLERANCE = 0.08;
     /** Raw frequencies beyond this (cycles/px) are left out of the phase fit: aliasing would bias it. */
@@ -251,34 +253,37 @@ public final class IlluminationEstimator {
                 buildProduct(a2, toDoubleGrid(otfWeighted(plus)));
                 refine();
                 fitPhasesAndModulation();
-                // With the fitted phases the band separates cleanly (no leakage of the other bands): refine k once more on it.
-                {
-                    double kx1 = kx, ky1 = ky;
+                double k1x = kx, k1y = ky;
+                float[] template1 = template;
+                // Steps that are not the nominal ones leak the other bands into the nominal +1 band:
+                // refine k again on the band separated with the fitted phases.
+                if (maxStepDeviation(nominal) > 0.05) {
                     buildProduct(a2, toDoubleGrid(otfWeighted(plusBand(BandSeparation.forPhases(phases)))));
                     refine();
                     // A refinement that wanders off by more than half a bin found a neighbouring ripple, not the peak.
-                    if (Math.hypot((kx - kx1) * n, (ky - ky1) * m) > 0.5) { kx = kx1; ky = ky1; }
-                    fitPhasesAndModulation();
+                    if (Math.hypot((kx - k1x) * n, (ky - k1y) * m) > 0.5) { kx = k1x; ky = k1y; }
                 }
-                removeRefinementBias();
+                removeRefinementBias(k1x, k1y, template1);
+                fitPhasesAndModulation();
                 q = null;
                 return this;
             }
 
             /**
              * The correlation peak sits slightly off k because the overlap of the two bands' OTFs
-             * grows towards smaller |k|. Refining on a noise-free model band, the zero order moved to
-             * exactly the current k, measures that offset; subtracting it removes the bias.
+             * grows towards smaller |k|. Refining on a noise-free model band (the zero order moved to
+             * exactly tk) measures that offset near tk; subtracting it from the current k removes the bias.
              */
-            void removeRefinementBias() {
-                double k0x = kx, k0y = ky;
-                buildProduct(a2, toDoubleGrid(otfWeighted(template)));
+            void removeRefinementBias(double tkx, double tky, float[] modelBand) {
+                double cx = kx, cy = ky;
+                buildProduct(a2, toDoubleGrid(otfWeighted(modelBand)));
+                kx = tkx;
+                ky = tky;
                 refine();
-                double bx = kx - k0x, by = ky - k0y;
-                kx = k0x - bx;
-                ky = k0y - by;
-                if (Math.hypot(bx * n, by * m) > 0.25) { kx = k0x; ky = k0y; return; } // not a small bias: keep the measurement
-                fitPhasesAndModulation();
+                double bx = kx - tkx, by = ky - tky;
+                boolean small = Math.hypot(bx * n, by * m) <= 0.6; // a larger offset is not a bias: keep the measurement
+                kx = small ? cx - bx : cx;
+                ky = small ? cy - by : cy;
             }
 
             double maxStepDeviation(double[] nominal) {
@@ -389,37 +394,76 @@ public final class IlluminationEstimator {
                 return Math.hypot(map[i], map[i + 1]);
             }
 
-            /** Refines k by maximising |correlation| with axis-wise parabolas on log magnitude, shrinking the step. */
+            /**
+             * Refines k by maximising |correlation| with axis-wise parabolas on log magnitude, shrinking
+             * the step. The product is demodulated by the starting k and summed over blocks of BLOCK x
+             * BLOCK pixels once; near the start the correlation then costs a pass over the block grid
+             * (16 times smaller) instead of over the 2x grid. The blocks weight the sum by
+             * sinc(pi dk BLOCK), which for |dk| of a few bins differs from 1 by less than 1e-4.
+             */
             void refine() {
+                demodulate(kx, ky);
                 double c = Math.log(corrMag(kx, ky) + 1e-30);
-                for (double h : new double[] {0.3, 0.1, 0.03, 0.01}) {
+                // Block sums make a trial cheap, so each step size is iterated to convergence.
+                for (double h : new double[] {0.3, 0.1, 0.03, 0.01, 0.003}) {
                     double hx = h / n, hy = h / m;
-                    for (int it = 0; it < 1; it++) {
+                    for (int it = 0; it < 6; it++) {
                         double l = Math.log(corrMag(kx - hx, ky) + 1e-30), r = Math.log(corrMag(kx + hx, ky) + 1e-30);
-                        double dx = Math.max(-1, Math.min(1, parabola(l, c, r))) * hx;
+                        double dx = parabola(l, c, r) * hx;
                         double d = Math.log(corrMag(kx, ky - hy) + 1e-30), u = Math.log(corrMag(kx, ky + hy) + 1e-30);
-                        double dy = Math.max(-1, Math.min(1, parabola(d, c, u))) * hy;
+                        double dy = parabola(d, c, u) * hy;
                         double cn = Math.log(corrMag(kx + dx, ky + dy) + 1e-30);
-                        if (cn >= c) { kx += dx; ky += dy; c = cn; }
-                        else break;
+                        if (cn <= c) break;
+                        kx += dx;
+                        ky += dy;
+                        c = cn;
+                        if (Math.abs(dx) < 0.25 * hx && Math.abs(dy) < 0.25 * hy) break;
                     }
                 }
             }
 
-            /** |sum over the 2x grid of q(x) exp(-2 pi i k.x)|, x in raw pixels. */
-            double corrMag(double fx, double fy) {
+            float[] blocks;    // demodulated product summed over blocks
+            int bw, bh;        // block grid size
+            double k0x, k0y;   // demodulation frequency
+
+            void demodulate(double fx, double fy) {
+                k0x = fx;
+                k0y = fy;
+                bw = n2 / BLOCK;
+                bh = m2 / BLOCK;
+                blocks = new float[2 * bw * bh];
                 float[] exr = new float[n2], exi = new float[n2];
                 for (int j = 0; j < n2; j++) { double ph = -Math.PI * fx * j; exr[j] = (float) Math.cos(ph); exi[j] = (float) Math.sin(ph); }
-                double sr = 0, si = 0;
-                for (int i = 0; i < m2; i++) {
-                    double rr = 0, ri = 0;
-                    int base = 2 * i * n2;
-                    for (int j = 0; j < n2; j++) {
+                for (int i = 0; i < bh * BLOCK; i++) {
+                    double ph = -Math.PI * fy * i;
+                    float cr = (float) Math.cos(ph), ci = (float) Math.sin(ph);
+                    int base = 2 * i * n2, brow = 2 * (i / BLOCK) * bw;
+                    for (int j = 0; j < bw * BLOCK; j++) {
                         float a = q[base + 2 * j], b = q[base + 2 * j + 1];
+                        float er = exr[j] * cr - exi[j] * ci, ei = exr[j] * ci + exi[j] * cr;
+                        int t = brow + 2 * (j / BLOCK);
+                        blocks[t] += a * er - b * ei;
+                        blocks[t + 1] += a * ei + b * er;
+                    }
+                }
+            }
+
+            /** |sum over the 2x grid of q(x) exp(-2 pi i k.x)|, x in raw pixels, from the block sums. */
+            double corrMag(double fx, double fy) {
+                double dx = fx - k0x, dy = fy - k0y;
+                double centre = (BLOCK - 1) / 2.0;
+                double[] exr = new double[bw], exi = new double[bw];
+                for (int j = 0; j < bw; j++) { double ph = -Math.PI * dx * (j * BLOCK + centre); exr[j] = Math.cos(ph); exi[j] = Math.sin(ph); }
+                double sr = 0, si = 0;
+                for (int i = 0; i < bh; i++) {
+                    double rr = 0, ri = 0;
+                    int base = 2 * i * bw;
+                    for (int j = 0; j < bw; j++) {
+                        double a = blocks[base + 2 * j], b = blocks[base + 2 * j + 1];
                         rr += a * exr[j] - b * exi[j];
                         ri += a * exi[j] + b * exr[j];
                     }
-                    double ph = -2 * Math.PI * fy * i / 2, cr = Math.cos(ph), ci = Math.sin(ph);
+                    double ph = -Math.PI * dy * (i * BLOCK + centre), cr = Math.cos(ph), ci = Math.sin(ph);
                     sr += rr * cr - ri * ci;
                     si += rr * ci + ri * cr;
                 }

@@ -29,7 +29,13 @@ public final class Optics {
         this.emissionNm = emissionNm;
         this.pixelNm = pixelNm;
         this.otfDamping = otfDamping;
+        this.radialTable = new double[TABLE + 2];
+        for (int i = 0; i <= TABLE + 1; i++) radialTable[i] = radialOtfExact(Math.min(1, i / (double) TABLE));
     }
+
+    /** Samples of the radial OTF on [0, 1]: reconstruction plans and the estimator evaluate it millions of times. */
+    private static final int TABLE = 16384;
+    private final double[] radialTable;
 
     public Optics(double na, double emissionNm, double pixelNm) {
         this(na, emissionNm, pixelNm, 0);
@@ -61,8 +67,16 @@ public final class Optics {
 
     /** Radial part of the OTF: the ideal circular-pupil incoherent OTF at r = |f| / cutoff, times the damping. */
     public double radialOtf(double r) {
-        if (r >= 1) return 0;
         if (r < 0) r = -r;
+        if (r >= 1) return 0;
+        double t = r * TABLE;
+        int i = (int) t;
+        double f = t - i;
+        return radialTable[i] + f * (radialTable[i + 1] - radialTable[i]);
+    }
+
+    private double radialOtfExact(double r) {
+        if (r >= 1) return 0;
         double v = (2 / Math.PI) * (Math.acos(r) - r * Math.sqrt(1 - r * r));
         return otfDamping == 0 ? v : v * Math.exp(-otfDamping * r);
     }
@@ -77,10 +91,28 @@ public final class Optics {
         return radialOtf(r) * sinc(fx) * sinc(fy);
     }
 
+    /** sin(pi f) / (pi f), from a table over |f| < 2 (the detection OTF never needs more). */
     static double sinc(double f) {
+        if (f < 0) f = -f;
+        if (f >= SINC_RANGE) return sincExact(f);
+        double t = f * SINC_STEPS;
+        int i = (int) t;
+        double w = t - i;
+        return SINC_TABLE[i] + w * (SINC_TABLE[i + 1] - SINC_TABLE[i]);
+    }
+
+    static double sincExact(double f) {
         if (Math.abs(f) < 1e-9) return 1;
         double a = Math.PI * f;
         return Math.sin(a) / a;
+    }
+
+    private static final int SINC_STEPS = 8192;
+    private static final double SINC_RANGE = 2;
+    private static final double[] SINC_TABLE = new double[(int) (SINC_RANGE * SINC_STEPS) + 2];
+
+    static {
+        for (int i = 0; i < SINC_TABLE.length; i++) SINC_TABLE[i] = sincExact(i / (double) SINC_STEPS);
     }
 
     /** A copy with another emission wavelength (one Optics per channel). */
