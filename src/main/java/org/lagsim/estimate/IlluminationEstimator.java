@@ -67,7 +67,7 @@ public final class IlluminationEstimator {
         float[] c0;                // mean spectrum of all planes
         float[] a2;                // c0 * otf on the 2x grid, real space (refinement)
         float[] a2w;               // whitened c0 on the 2x grid, real space (coarse search)
-        float[] c0up;              // c0 on the 2x grid, real space
+        float[] c0img;             // c0 in real space on the raw grid (the windowed mean image)
         double noisePerBin;        // noise power per bin of one raw plane
         final List<String> notes = Collections.synchronizedList(new ArrayList<>());
 
@@ -122,9 +122,12 @@ public final class IlluminationEstimator {
             c0 = new float[2 * n * m];
             for (float[] s : spec) for (int i = 0; i < c0.length; i++) c0[i] += s[i] / frame.nPlanes();
             noisePerBin = noiseFloor();
-            a2w = toDoubleGrid(whitened(c0, noisePerBin / frame.nPlanes()));
-            a2 = toDoubleGrid(otfWeighted(c0));
-            c0up = toDoubleGrid(c0);
+            // Both are spectra of real images, so one complex transform yields the two (as real and imaginary part).
+            float[][] pair = toDoubleGridPair(whitened(c0, noisePerBin / frame.nPlanes()), otfWeighted(c0));
+            a2w = pair[0];
+            a2 = pair[1];
+            c0img = c0.clone();
+            Fft2D.of(n, m).inverse(c0img);
             if (fft == null) throw new AssertionError();
         }
 
@@ -153,7 +156,7 @@ public final class IlluminationEstimator {
             for (int v = 0; v < m; v++)
                 for (int u = 0; u < n; u++) {
                     double fx = Spectra.frequency(u, n), fy = Spectra.frequency(v, m);
-                    if (Math.hypot(fx, fy) < 1.1 * fc) continue;
+                    if (fx * fx + fy * fy < 1.21 * fc * fc) continue;
                     for (float[] sp : spec) {
                         int i = 2 * (v * n + u);
                         s += sp[i] * sp[i] + sp[i + 1] * sp[i + 1];
@@ -173,7 +176,7 @@ public final class IlluminationEstimator {
             float[] out = new float[s.length];
             for (int i = 0; i < n * m; i++) {
                 double re = s[2 * i], im = s[2 * i + 1];
-                double g = otf[i] / (Math.hypot(re, im) + eps);
+                double g = otf[i] / (Math.sqrt(re * re + im * im) + eps);
                 out[2 * i] = (float) (re * g);
                 out[2 * i + 1] = (float) (im * g);
             }
@@ -184,6 +187,22 @@ public final class IlluminationEstimator {
             float[] out = new float[s.length];
             for (int i = 0; i < n * m; i++) { out[2 * i] = s[2 * i] * otf[i]; out[2 * i + 1] = s[2 * i + 1] * otf[i]; }
             return out;
+        }
+
+        /** Inverse transforms of two Hermitian spectra (of real images) on the 2x grid with one FFT. */
+        float[][] toDoubleGridPair(float[] x, float[] y) {
+            float[] c = new float[x.length];
+            for (int i = 0; i < x.length / 2; i++) {
+                c[2 * i] = x[2 * i] - y[2 * i + 1];      // X + iY
+                c[2 * i + 1] = x[2 * i + 1] + y[2 * i];
+            }
+            float[] p = toDoubleGrid(c);
+            float[] a = new float[p.length], b = new float[p.length];
+            for (int i = 0; i < p.length / 2; i++) {
+                a[2 * i] = p[2 * i];
+                b[2 * i] = p[2 * i + 1];
+            }
+            return new float[][] {a, b};
         }
 
         float[] toDoubleGrid(float[] rawSpec) {
@@ -350,7 +369,7 @@ public final class IlluminationEstimator {
                     for (int u = 0; u < n2; u++) {
                         double fx = Fft2D.signedIndex(u, n2) / (double) n;
                         if (Math.abs(fx) > 0.5) continue;
-                        double f = Math.hypot(fx, fy);
+                        double f = Math.sqrt(fx * fx + fy * fy);
                         if (f < lo || f > hi) continue;
                         int i = v * n2 + u;
                         mag[i] = (float) Math.sqrt(map[2 * i] * map[2 * i] + map[2 * i + 1] * map[2 * i + 1]);
@@ -372,7 +391,7 @@ public final class IlluminationEstimator {
                         int i = v * n2 + u;
                         if (!inside[i]) continue;
                         double fx = Fft2D.signedIndex(u, n2) / (double) n, fy = Fft2D.signedIndex(v, m2) / (double) m;
-                        int r = (int) Math.round(Math.hypot(fx, fy) * Math.max(n, m));
+                        int r = (int) Math.round(Math.sqrt(fx * fx + fy * fy) * Math.max(n, m));
                         double ringMean = ringSum[r] / Math.max(1, ringCount[r]);
                         double score = ringMean > 0 ? mag[i] / ringMean : 0;
                         if (score > bestScore) { bestScore = score; bestV = mag[i]; best = i; }
@@ -476,29 +495,31 @@ public final class IlluminationEstimator {
              * least-squares fit of the separated +1 band against the moved zero-order band.
              */
             void fitPhasesAndModulation() {
-                float[] shifted = c0up.clone();
-                float[] exr = new float[n2], exi = new float[n2];
-                for (int j = 0; j < n2; j++) { double ph = Math.PI * kx * j; exr[j] = (float) Math.cos(ph); exi[j] = (float) Math.sin(ph); }
-                for (int i = 0; i < m2; i++) {
-                    double phy = Math.PI * ky * i;
+                // C0(f - k): the sub-bin part of k as a phase ramp on the windowed (hence border-free)
+                // zero-order image, one raw-grid FFT, then the whole-bin part as an index offset.
+                int ix = (int) Math.round(kx * n), iy = (int) Math.round(ky * m);
+                double dxb = kx * n - ix, dyb = ky * m - iy;
+                float[] shifted = c0img.clone();
+                float[] exr = new float[n], exi = new float[n];
+                for (int j = 0; j < n; j++) { double ph = 2 * Math.PI * dxb * j / n; exr[j] = (float) Math.cos(ph); exi[j] = (float) Math.sin(ph); }
+                for (int i = 0; i < m; i++) {
+                    double phy = 2 * Math.PI * dyb * i / m;
                     float cyr = (float) Math.cos(phy), cyi = (float) Math.sin(phy);
-                    for (int j = 0; j < n2; j++) {
+                    for (int j = 0; j < n; j++) {
                         float cr = exr[j] * cyr - exi[j] * cyi, ci = exr[j] * cyi + exi[j] * cyr;
-                        int t = 2 * (i * n2 + j);
+                        int t = 2 * (i * n + j);
                         float re = shifted[t], im = shifted[t + 1];
                         shifted[t] = re * cr - im * ci;
                         shifted[t + 1] = re * ci + im * cr;
                     }
                 }
-                Fft2D.of(n2, m2).forward(shifted);
-                // shifted now holds C0(f - k) on the 2x grid; read it back on the raw grid.
+                Fft2D.of(n, m).forward(shifted);
                 int nm = n * m;
                 float[] c0k = new float[2 * nm];
                 float[] wk = new float[nm];
-                double fc = optics.cutoffCyclesPerPx();
                 for (int v = 0; v < m; v++)
                     for (int u = 0; u < n; u++) {
-                        int s = 2 * (Fft2D.binOf(Fft2D.signedIndex(v, m), m2) * n2 + Fft2D.binOf(Fft2D.signedIndex(u, n), n2));
+                        int s = 2 * (Fft2D.binOf(v - iy, m) * n + Fft2D.binOf(u - ix, n));
                         int i = v * n + u;
                         c0k[2 * i] = shifted[s];
                         c0k[2 * i + 1] = shifted[s + 1];
