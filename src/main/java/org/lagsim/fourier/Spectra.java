@@ -36,6 +36,9 @@ public final class Spectra {
      * sees has no jump at its borders (a jump would spread a bright cross over the spectrum).
      */
     public static float[] padSmooth(float[] img, int w, int h, int wp, int hp) {
+        // An axis without margin gets its border blended inside the field instead.
+        if (wp == w || hp == h) img = blendBorder(img, w, h, wp == w, hp == h);
+        if (wp == w && hp == h) return img;
         float[] out = new float[wp * hp];
         int mx = wp - w, my = hp - h;
         for (int y = 0; y < h; y++) {
@@ -63,11 +66,47 @@ public final class Spectra {
     }
 
     /**
-     * Transform size for a field of n pixels: room for a smooth margin of about 4 %, at least 16 px,
-     * rounded up to a size JTransforms handles fast (2^a 3^b 5^c; e.g. 512 -> 540, whose 2x grid
-     * 1080 transforms faster per pixel than 576's 1152).
+     * A copy of the image whose outer INNER_BLEND pixels along the chosen axes fade towards the
+     * mean of the two opposite edge pixels of their row (column), so the periodic image has no jump
+     * at those borders. The outermost pixels of a reconstruction are then slightly softened.
+     */
+    static float[] blendBorder(float[] img, int w, int h, boolean alongX, boolean alongY) {
+        float[] out = img.clone();
+        int e = INNER_BLEND;
+        if (alongX)
+            for (int y = 0; y < h; y++) {
+                float target = 0.5f * (out[y * w] + out[y * w + w - 1]);
+                for (int d = 0; d < e && d < w / 2; d++) {
+                    float s = (float) (0.5 + 0.5 * Math.cos(Math.PI * (d + 0.5) / e));
+                    int l = y * w + d, r = y * w + w - 1 - d;
+                    out[l] += s * (target - out[l]);
+                    out[r] += s * (target - out[r]);
+                }
+            }
+        if (alongY)
+            for (int x = 0; x < w; x++) {
+                float target = 0.5f * (out[x] + out[(h - 1) * w + x]);
+                for (int d = 0; d < e && d < h / 2; d++) {
+                    float s = (float) (0.5 + 0.5 * Math.cos(Math.PI * (d + 0.5) / e));
+                    int t = d * w + x, b = (h - 1 - d) * w + x;
+                    out[t] += s * (target - out[t]);
+                    out[b] += s * (target - out[b]);
+                }
+            }
+        return out;
+    }
+
+    /** Width of the in-field border blend used when a field is transformed at its own size. */
+    public static final int INNER_BLEND = 8;
+
+    /**
+     * Transform size for a field of n pixels: the field itself when n is a power of two (at least
+     * 128), otherwise room for a smooth margin of about 4 %, at least 16 px, rounded up to a size
+     * JTransforms handles well (2^a 3^b 5^c; e.g. 500 -> 540). Camera fields are often powers of
+     * two, where JTransforms is much faster than on mixed sizes.
      */
     public static int paddedSize(int n) {
+        if (n >= 128 && Integer.bitCount(n) == 1) return n;
         return Fft2D.smoothSize(n + Math.max(16, (int) Math.round(0.04 * n)));
     }
 }
