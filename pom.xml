@@ -16,7 +16,9 @@
     <project.build.sourceEncoding>UTF-8</project.build.sourceEncoding>
     <!-- Separate build folders let several checkouts or agents build side by side: mvn -Dlagsim.buildDir=target-x test -->
     <lagsim.buildDir>${project.basedir}/target</lagsim.buildDir>
-    <lagsim.skipUnitTests>false</lagsim.skipUnitTests>
+    <skipTests>false</skipTests>
+    <!-- Skips only the unit-test execution (the plugin tests still run); -DskipTests skips both. -->
+    <lagsim.skipUnitTests>${skipTests}</lagsim.skipUnitTests>
     <ij.version>1.54p</ij.version>
     <jtransforms.version>3.1</jtransforms.version>
     <gson.version>2.11.0</gson.version>

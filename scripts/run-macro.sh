@@ -26,8 +26,10 @@ jar="$(ls "$build"/LAG_SIM-*.jar 2>/dev/null | grep -v -- '-cli.jar' | head -1 |
 patcher="$(ls "$build"/lib/ij1-patcher-*.jar 2>/dev/null | head -1 || true)"
 [ -n "$jar" ] && [ -n "$patcher" ] || { echo "$0: no plugin jar or ij1-patcher in $build: run without LAGSIM_SKIP_BUILD" >&2; exit 2; }
 
-# ImageJ finds plugins.config through a plugins folder holding the jar (ij1.plugin.dirs).
-plugins="$build/ij-plugins"
+# An ImageJ folder whose plugins/ holds only our jar: ImageJ reads its plugins.config from there
+# (without plugins.dir it scans the folder above ij.jar and meets the -cli jar's copy too).
+imagej="$build/imagej"
+plugins="$imagej/plugins"
 mkdir -p "$plugins"
 rm -f "$plugins"/LAG_SIM-*.jar
 cp "$jar" "$plugins/"
@@ -35,4 +37,4 @@ cp_list="$plugins/$(basename "$jar")"
 for f in "$build"/lib/*.jar; do cp_list="$cp_list:$f"; done
 
 exec java -Xmx${LAGSIM_XMX:-4g} --add-opens=java.base/java.lang=ALL-UNNAMED -javaagent:"$patcher"=init \
-  -Djava.awt.headless=true -Dij1.plugin.dirs="$plugins" -cp "$cp_list" ij.ImageJ -batch "$macro" "$arg"
+  -Djava.awt.headless=true -Dplugins.dir="$imagej" -cp "$cp_list" ij.ImageJ -batch "$macro" "$arg"

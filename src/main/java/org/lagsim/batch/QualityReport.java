@@ -79,8 +79,15 @@ public final class QualityReport {
     public List<String> warnings() { return warnings; }
     public boolean lowModulation() { return lowModulation; }
 
-    /** A small table for the log and the result's Info. */
+    /** The table and the warnings, for the log and the result's Info. */
     public String text() {
+        StringBuilder s = new StringBuilder(table());
+        for (String w : warnings) s.append("  WARNING: ").append(w).append('\n');
+        return s.toString();
+    }
+
+    /** The per-angle table alone. */
+    public String table() {
         StringBuilder s = new StringBuilder(String.format(Locale.ROOT, "Channel %d (emission %.0f nm), expected resolution gain %s\n",
                 channel + 1, emissionNm, Double.isNaN(expectedGain) ? "unknown (custom lens or no Table 2.1 entry)" : String.format(Locale.ROOT, "%.2f", expectedGain)));
         s.append("  angle  direction(deg)  period(nm)  k(1/um)  modulation  gain\n");
@@ -88,7 +95,6 @@ public final class QualityReport {
             Angle q = angles.get(i);
             s.append(String.format(Locale.ROOT, "  %5d  %14.2f  %10.1f  %7.3f  %10.3f  %4.2f\n", i + 1, q.angleDeg, q.periodNm, q.kPerUm, q.modulation, q.gain));
         }
-        for (String w : warnings) s.append("  WARNING: ").append(w).append('\n');
         return s.toString();
     }
 }

@@ -59,9 +59,9 @@ final class Commands {
             if (!r.lowModulation() || !ask || CommandDialog.isHeadless() || ij.Macro.getOptions() != null) return true;
             return IJ.showMessageWithCancel(command,
                     "The illumination pattern of channel " + (r.channel() + 1) + " has low modulation (below "
-                            + QualityReport.MIN_MODULATION + "):\n\n" + r.text()
-                            + "\nThe result may be noisy or show artefacts; higher-contrast SIM images give better results.\n"
-                            + "Reconstruct anyway?");
+                            + QualityReport.MIN_MODULATION + "):\n\n" + r.table()
+                            + "\nThe result may be noisy or show artefacts. For better results capture higher-contrast SIM images\n"
+                            + "(check focus, out-of-focus light, the SLM and the polarisation). Reconstruct anyway?");
         };
     }
 }

@@ -38,7 +38,7 @@ public final class LagSimDialog implements PlugIn {
             d.number("Estimation_frame (0 = first)", s.estimationFrame, 0, "");
             d.checkbox("Batch (reconstruct every raw TIFF in a folder)", false);
             d.string("Input folder (batch)", s.inputFolder);
-            d.string("Output folder (batch; empty = beside the input)", s.outputFolder);
+            d.string("Output folder (batch; empty = input folder name + _SIM)", s.outputFolder);
             if (!d.show()) return;
             SettingsFields.readOptics(d, s);
             s.filters = SettingsFields.readFilters(d);
