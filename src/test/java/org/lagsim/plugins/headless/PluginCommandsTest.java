@@ -200,6 +200,30 @@ class PluginCommandsTest {
     }
 
     @Test
+    void anglesFastestDataAreDetectedAndGiveTheSameResult() {
+        IJ.run(raw, "Fast LAG SIM", "");
+        float[] expected = pixels(result("cells_488_561_SIM"), 2, 2, 1).clone();
+        ImagePlus af = TestStacks.hyperstack("af_488_561.tif", 2, 3, 2, 128, RawOrder.ANGLES_FASTEST);
+        IJ.run(af, "Fast LAG SIM", "");
+        assertTrue(log().contains("raw order detected: angles fastest"), log());
+        assertArrayEquals(expected, pixels(result("af_488_561_SIM"), 2, 2, 1));
+    }
+
+    @Test
+    void parameterChooserTestsTheSelectedRegion() {
+        raw.setRoi(10, 20, 96, 80);
+        try {
+            IJ.run(raw, "Parameter chooser", "lens=[100X oil TIRF] emission=525,600 channel=1 slice=2 time=2 comparison=[roi test]");
+        } finally {
+            raw.deleteRoi();
+        }
+        ImagePlus cmp = result("roi test");
+        assertEquals(192, cmp.getWidth());
+        assertEquals(160, cmp.getHeight());
+        assertTrue(cmp.getStack().getSliceLabel(1).endsWith("[c1 z2 t2]"), cmp.getStack().getSliceLabel(1));
+    }
+
+    @Test
     void unknownAndInvalidMacroKeysAreReportedNotIgnored() {
         int before = WindowManager.getImageCount();
         IJ.run(raw, "LAG SIM dialog", "lens=[100X oil TIRF] wienr=0.2");
