@@ -27,6 +27,12 @@ import java.util.stream.IntStream;
  */
 public final class IlluminationEstimator {
     private static final double OTF_MASK = 0.02;
+    /** Angles whose |k| differs from the others by more than this fraction are searched again. */
+    private static final double KMAG_TOLERANCE = 0.08;
+    /** Raw frequencies beyond this (cycles/px) are left out of the phase fit: aliasing would bias it. */
+    private static final double ALIAS_GUARD = 0.46;
+    /** Measured steps within this of equidistant (rad) are taken as equidistant. */
+    private static final double EQUIDISTANT_TOLERANCE = 0.1;
 
     private IlluminationEstimator() {}
 
@@ -129,7 +135,7 @@ public final class IlluminationEstimator {
 
         static double[] taper(int len) {
             double[] t = new double[len];
-            int edge = Math.max(8, len / 10);
+            int edge = Math.max(6, len / 16);
             for (int i = 0; i < len; i++) {
                 int d = Math.min(i, len - 1 - i);
                 t[i] = d >= edge ? 1 : 0.5 - 0.5 * Math.cos(Math.PI * (d + 0.5) / edge);
@@ -188,18 +194,28 @@ public final class IlluminationEstimator {
             if (nA < 2) return;
             double[] mags = new double[nA];
             for (int a = 0; a < nA; a++) mags[a] = res[a].kMag();
-            double[] sorted = mags.clone();
-            Arrays.sort(sorted);
-            double median = sorted[nA / 2];
+            // Reference |k|: the mean of the largest group of angles that agree within 8 %, ties broken by peak contrast.
+            // Real instruments differ by a few percent between angles (5 % in the B-SIM data), so only a larger
+            // disagreement means a wrong peak.
+            double median = mags[0];
+            int bestGroup = -1;
+            double bestContrast = -1;
             for (int a = 0; a < nA; a++) {
-                boolean badMag = Math.abs(mags[a] - median) > 0.04 * median;
+                int group = 0;
+                double sum = 0, con = 0;
+                for (int b = 0; b < nA; b++)
+                    if (Math.abs(mags[b] - mags[a]) <= KMAG_TOLERANCE * mags[a]) { group++; sum += mags[b]; con += res[b].contrast; }
+                if (group > bestGroup || (group == bestGroup && con > bestContrast)) { bestGroup = group; bestContrast = con; median = sum / group; }
+            }
+            for (int a = 0; a < nA; a++) {
+                boolean badMag = Math.abs(mags[a] - median) > KMAG_TOLERANCE * median;
                 boolean badDir = false;
                 for (int b = 0; b < nA; b++)
                     if (b != a && lineAngleDeg(res[a].angle(), res[b].angle()) < 20 && res[a].contrast <= res[b].contrast) badDir = true;
                 if (!badMag && !badDir) continue;
                 List<Double> others = new ArrayList<>();
                 for (int b = 0; b < nA; b++) if (b != a) others.add(res[b].angle());
-                AngleResult again = new AngleResult(a).searchAndFit(median * 0.97, median * 1.03, others);
+                AngleResult again = new AngleResult(a).searchAndFit(median * (1 - KMAG_TOLERANCE), median * (1 + KMAG_TOLERANCE), others);
                 notes.add(String.format(Locale.ROOT, "angle %d: |k| %.4f cycles/px %s; searched again near |k| %.4f and found %.4f at %.1f deg (peak contrast %.1f -> %.1f)",
                         a + 1, mags[a], badMag ? "disagreed with the other angles" : "pointed like another angle", median,
                         again.kMag(), Math.toDegrees(again.angle()), res[a].contrast, again.contrast));
@@ -218,6 +234,7 @@ public final class IlluminationEstimator {
             double kx, ky, contrast, modulation;
             double[] phases;
             float[] q; // conj(a) * b on the 2x grid
+            float[] template; // +1 band predicted from the zero order moved to k, on the raw grid
 
             AngleResult(int angle) { this.angle = angle; }
 
@@ -234,14 +251,34 @@ public final class IlluminationEstimator {
                 buildProduct(a2, toDoubleGrid(otfWeighted(plus)));
                 refine();
                 fitPhasesAndModulation();
-                // With the real phases the band separates cleanly: refine k once more on it.
-                if (settings.perImagePhases() && maxStepDeviation(nominal) > 0.05) {
+                // With the fitted phases the band separates cleanly (no leakage of the other bands): refine k once more on it.
+                {
+                    double kx1 = kx, ky1 = ky;
                     buildProduct(a2, toDoubleGrid(otfWeighted(plusBand(BandSeparation.forPhases(phases)))));
                     refine();
+                    // A refinement that wanders off by more than half a bin found a neighbouring ripple, not the peak.
+                    if (Math.hypot((kx - kx1) * n, (ky - ky1) * m) > 0.5) { kx = kx1; ky = ky1; }
                     fitPhasesAndModulation();
                 }
+                removeRefinementBias();
                 q = null;
                 return this;
+            }
+
+            /**
+             * The correlation peak sits slightly off k because the overlap of the two bands' OTFs
+             * grows towards smaller |k|. Refining on a noise-free model band, the zero order moved to
+             * exactly the current k, measures that offset; subtracting it removes the bias.
+             */
+            void removeRefinementBias() {
+                double k0x = kx, k0y = ky;
+                buildProduct(a2, toDoubleGrid(otfWeighted(template)));
+                refine();
+                double bx = kx - k0x, by = ky - k0y;
+                kx = k0x - bx;
+                ky = k0y - by;
+                if (Math.hypot(bx * n, by * m) > 0.25) { kx = k0x; ky = k0y; return; } // not a small bias: keep the measurement
+                fitPhasesAndModulation();
             }
 
             double maxStepDeviation(double[] nominal) {
@@ -294,10 +331,14 @@ public final class IlluminationEstimator {
                 }
                 if (!Double.isNaN(ringMin)) { lo = ringMin; hi = ringMax; }
                 hi = Math.min(hi, 2 * fc);
-                int best = -1;
-                double bestV = -1;
-                float[] vals = new float[n2 * m2];
-                int nVals = 0;
+                // Each candidate is judged against the mean of its own ring |k|: the leakage of the zero
+                // order and the object's own spectrum raise the map smoothly towards small |k|, which a
+                // plain maximum would follow; a pattern peak stands out from its ring.
+                int rings = (int) Math.ceil(hi * Math.max(n, m)) + 2;
+                double[] ringSum = new double[rings];
+                int[] ringCount = new int[rings];
+                float[] mag = new float[n2 * m2];
+                boolean[] inside = new boolean[n2 * m2];
                 for (int v = 0; v < m2; v++) {
                     double fy = Fft2D.signedIndex(v, m2) / (double) m;
                     if (Math.abs(fy) > 0.5) continue;
@@ -306,33 +347,44 @@ public final class IlluminationEstimator {
                         if (Math.abs(fx) > 0.5) continue;
                         double f = Math.hypot(fx, fy);
                         if (f < lo || f > hi) continue;
+                        int i = v * n2 + u;
+                        mag[i] = (float) Math.sqrt(map[2 * i] * map[2 * i] + map[2 * i + 1] * map[2 * i + 1]);
+                        int r = (int) Math.round(f * Math.max(n, m));
+                        ringSum[r] += mag[i];
+                        ringCount[r]++;
                         if (avoid != null) {
                             boolean near = false;
                             for (double d : avoid) if (lineAngleDeg(Math.atan2(fy, fx), d) < 25) near = true;
                             if (near) continue;
                         }
-                        int i = 2 * (v * n2 + u);
-                        double val = Math.sqrt(map[i] * map[i] + map[i + 1] * map[i + 1]);
-                        vals[nVals++] = (float) val;
-                        if (val > bestV) { bestV = val; best = v * n2 + u; }
+                        inside[i] = true;
                     }
                 }
+                int best = -1;
+                double bestV = -1, bestScore = -1;
+                for (int v = 0; v < m2; v++)
+                    for (int u = 0; u < n2; u++) {
+                        int i = v * n2 + u;
+                        if (!inside[i]) continue;
+                        double fx = Fft2D.signedIndex(u, n2) / (double) n, fy = Fft2D.signedIndex(v, m2) / (double) m;
+                        int r = (int) Math.round(Math.hypot(fx, fy) * Math.max(n, m));
+                        double ringMean = ringSum[r] / Math.max(1, ringCount[r]);
+                        double score = ringMean > 0 ? mag[i] / ringMean : 0;
+                        if (score > bestScore) { bestScore = score; bestV = mag[i]; best = i; }
+                    }
                 if (best < 0)
                     throw new IllegalArgumentException(String.format(Locale.ROOT,
                             "no spatial frequency between %.3f and %.3f cycles/px to search for the pattern of angle %d: check NA, emission wavelength and pixel size (%s)",
                             lo, hi, angle + 1, optics));
-                vals = Arrays.copyOf(vals, nVals);
-                Arrays.sort(vals);
-                double median = vals[nVals / 2];
-                contrast = median > 0 ? bestV / median : 0;
+                contrast = bestScore;
                 int bu = best % n2, bv = best / n2;
-                double su = Fft2D.signedIndex(bu, n2) + parabola(mag(map, bu - 1, bv), bestV, mag(map, bu + 1, bv));
-                double sv = Fft2D.signedIndex(bv, m2) + parabola(mag(map, bu, bv - 1), bestV, mag(map, bu, bv + 1));
+                double su = Fft2D.signedIndex(bu, n2) + parabola(magAt(map, bu - 1, bv), bestV, magAt(map, bu + 1, bv));
+                double sv = Fft2D.signedIndex(bv, m2) + parabola(magAt(map, bu, bv - 1), bestV, magAt(map, bu, bv + 1));
                 kx = su / n;
                 ky = sv / m;
             }
 
-            double mag(float[] map, int u, int v) {
+            double magAt(float[] map, int u, int v) {
                 int i = 2 * (Fft2D.binOf(v, m2) * n2 + Fft2D.binOf(u, n2));
                 return Math.hypot(map[i], map[i + 1]);
             }
@@ -406,9 +458,11 @@ public final class IlluminationEstimator {
                         int i = v * n + u;
                         c0k[2 * i] = shifted[s];
                         c0k[2 * i + 1] = shifted[s + 1];
-                        double hs = optics.otf(Spectra.frequency(u, n) - kx, Spectra.frequency(v, m) - ky);
+                        double fx = Spectra.frequency(u, n), fy = Spectra.frequency(v, m);
+                        double hs = optics.otf(fx - kx, fy - ky);
                         double h0 = otf[i];
-                        wk[i] = hs > OTF_MASK && h0 > OTF_MASK ? (float) hs : 0f;
+                        boolean aliased = Math.max(Math.abs(fx), Math.abs(fy)) > ALIAS_GUARD;
+                        wk[i] = hs > OTF_MASK && h0 > OTF_MASK && !aliased ? (float) hs : 0f;
                     }
                 // Templates of the +1 and -1 bands predicted from the zero order moved by +k and -k.
                 // Fitting both at once per image keeps the -1 band from biasing each image's phase.
@@ -420,6 +474,8 @@ public final class IlluminationEstimator {
                         double h0 = otf[i];
                         if (h0 <= OTF_MASK) continue;
                         double fx = Spectra.frequency(u, n), fy = Spectra.frequency(v, m);
+                        // Near the camera's Nyquist frequency the raw data are aliased when the OTF reaches past it.
+                        if (Math.max(Math.abs(fx), Math.abs(fy)) > ALIAS_GUARD) continue;
                         double hm = optics.otf(fx - kx, fy - ky), hp = optics.otf(fx + kx, fy + ky);
                         double w = 1;
                         boolean any = false;
@@ -438,6 +494,7 @@ public final class IlluminationEstimator {
                         }
                         wt[i] = any ? (float) w : 0f;
                     }
+                template = tp;
                 double[] ph = AngleParameters.equidistantPhases(0, nP);
                 float[] zeroOrder = new float[2 * nm];
                 for (int p = 0; p < nP; p++) {
@@ -445,8 +502,17 @@ public final class IlluminationEstimator {
                     for (int i = 0; i < 2 * nm; i++) zeroOrder[i] += s[i] / nP;
                 }
                 for (int iter = 0; iter < 3; iter++) {
-                    for (int p = 0; p < nP; p++) ph[p] = imagePhase(spec[angle * nP + p], zeroOrder, tp, tm, wt);
-                    if (!settings.perImagePhases() || !separable(ph)) ph = equidistantFit(ph);
+                    double sigma = 0;
+                    for (int p = 0; p < nP; p++) {
+                        double[] r = imagePhase(spec[angle * nP + p], zeroOrder, tp, tm, wt);
+                        ph[p] = r[0];
+                        sigma = Math.max(sigma, r[1]);
+                    }
+                    // Per-image phases only when the steps really differ from equidistant: otherwise the
+                    // equidistant fit, which pools all images of the angle, is the more precise estimate.
+                    double[] eq = equidistantFit(ph);
+                    double tolerance = Math.max(EQUIDISTANT_TOLERANCE, 3 * sigma);
+                    if (!settings.perImagePhases() || !separable(ph) || maxDeviation(ph, eq) < tolerance) ph = eq;
                     BandSeparation sep = BandSeparation.forPhases(ph);
                     java.util.Arrays.fill(zeroOrder, 0f);
                     for (int p = 0; p < nP; p++) {
@@ -489,8 +555,8 @@ public final class IlluminationEstimator {
              * Phase of one raw image: least-squares fit of (image - zero order) = z P + w M over the
              * frequencies where the templates exist, with z = (m/2) e^{i phi} and w = (m/2) e^{-i phi}.
              */
-            double imagePhase(float[] s, float[] zeroOrder, float[] tp, float[] tm, float[] wt) {
-                double app = 0, amm = 0, apmR = 0, apmI = 0, bpR = 0, bpI = 0, bmR = 0, bmI = 0;
+            double[] imagePhase(float[] s, float[] zeroOrder, float[] tp, float[] tm, float[] wt) {
+                double app = 0, amm = 0, apmR = 0, apmI = 0, bpR = 0, bpI = 0, bmR = 0, bmI = 0, w2pp = 0, w2mm = 0;
                 for (int i = 0; i < wt.length; i++) {
                     double w = wt[i];
                     if (w == 0) continue;
@@ -498,6 +564,8 @@ public final class IlluminationEstimator {
                     double pr = tp[2 * i], pi = tp[2 * i + 1], mr = tm[2 * i], mi = tm[2 * i + 1];
                     app += w * (pr * pr + pi * pi);
                     amm += w * (mr * mr + mi * mi);
+                    w2pp += w * w * (pr * pr + pi * pi);
+                    w2mm += w * w * (mr * mr + mi * mi);
                     apmR += w * (pr * mr + pi * mi);   // conj(p) m
                     apmI += w * (pr * mi - pi * mr);
                     bpR += w * (pr * xr + pi * xi);    // conj(p) x
@@ -519,8 +587,18 @@ public final class IlluminationEstimator {
                     wr = amm > 0 ? bmR / amm : 0;
                     wi = amm > 0 ? bmI / amm : 0;
                 }
-                // z and conj(w) both estimate (m/2) e^{i phi}.
-                return Math.atan2(zi - wi, zr + wr);
+                // z and conj(w) both estimate (m/2) e^{i phi}. Phase uncertainty from the noise of the
+                // image's spectrum propagated through the weighted fit (the templates' own noise ignored).
+                double varZ = (app > 0 ? w2pp / (app * app) : 0) + (amm > 0 ? w2mm / (amm * amm) : 0);
+                double amp = Math.hypot(zr + wr, zi - wi);
+                double sigma = amp > 0 ? Math.sqrt(noisePerBin * varZ / 2) / amp * 2 : Math.PI;
+                return new double[] {Math.atan2(zi - wi, zr + wr), sigma};
+            }
+
+            double maxDeviation(double[] a, double[] b) {
+                double d = 0;
+                for (int p = 0; p < a.length; p++) d = Math.max(d, Math.abs(wrap(a[p] - b[p])));
+                return d;
             }
 
             /** Per-image phases too close together to separate the bands mean a failed fit, not real steps. */

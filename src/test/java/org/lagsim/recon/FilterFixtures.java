@@ -5,7 +5,7 @@ import org.lagsim.optics.Optics;
 
 import java.util.Random;
 
-/** Small synthetic images for the RL and sectioning tests, independent of the simulator. */
+/** Small synthetic images and measures for the RL, sectioning and filter-scheme tests. */
 final class FilterFixtures {
     private FilterFixtures() {}
 
@@ -82,5 +82,36 @@ final class FilterFixtures {
         float m = Float.POSITIVE_INFINITY;
         for (float v : a) m = Math.min(m, v);
         return m;
+    }
+
+    /** Least-squares scale a minimising |a out - truth| over the field without a border margin. */
+    static double fitScale(float[] out, float[] truth, int n, int margin) {
+        double ot = 0, oo = 0;
+        for (int i = margin; i < n - margin; i++)
+            for (int j = margin; j < n - margin; j++) {
+                double o = out[i * n + j];
+                ot += o * truth[i * n + j];
+                oo += o * o;
+            }
+        return ot / oo;
+    }
+
+    /** Energy of an n x n image's spectrum inside discs of the given radius (bins) around the given bins and their mirrors. */
+    static double spectralEnergyNear(float[] img, int n, double[][] centresBins, double radiusBins) {
+        float[] c = Fft2D.toComplex(img);
+        Fft2D.of(n, n).forward(c);
+        double e = 0;
+        for (int v = 0; v < n; v++)
+            for (int u = 0; u < n; u++) {
+                double fu = Fft2D.signedIndex(u, n), fv = Fft2D.signedIndex(v, n);
+                for (double[] ctr : centresBins) {
+                    if (Math.hypot(fu - ctr[0], fv - ctr[1]) <= radiusBins || Math.hypot(fu + ctr[0], fv + ctr[1]) <= radiusBins) {
+                        int i = 2 * (v * n + u);
+                        e += (double) c[i] * c[i] + (double) c[i + 1] * c[i + 1];
+                        break;
+                    }
+                }
+            }
+        return e;
     }
 }
