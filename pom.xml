@@ -16,9 +16,6 @@
     <project.build.sourceEncoding>UTF-8</project.build.sourceEncoding>
     <!-- Separate build folders let several checkouts or agents build side by side: mvn -Dlagsim.buildDir=target-x test -->
     <lagsim.buildDir>${project.basedir}/target</lagsim.buildDir>
-    <skipTests>false</skipTests>
-    <!-- Skips only the unit-test execution (the plugin tests still run); -DskipTests skips both. -->
-    <lagsim.skipUnitTests>${skipTests}</lagsim.skipUnitTests>
     <ij.version>1.54p</ij.version>
     <jtransforms.version>3.1</jtransforms.version>
     <gson.version>2.11.0</gson.version>
@@ -93,16 +90,12 @@
           <excludes>
             <exclude>org/lagsim/plugins/headless/**</exclude>
           </excludes>
+          <!-- -Dtest=... overrides excludes but not tags: the headless tag keeps plugin tests out of
+               the unpatched JVM, so mvn test -Dtest=PluginCommandsTest works. -->
+          <excludedGroups>headless</excludedGroups>
+          <failIfNoSpecifiedTests>false</failIfNoSpecifiedTests>
         </configuration>
         <executions>
-          <execution>
-            <!-- -Dtest=... overrides the excludes above; to run only plugin tests use
-                 mvn test -Dtest=PluginCommandsTest -Dlagsim.skipUnitTests=true -->
-            <id>default-test</id>
-            <configuration>
-              <skipTests>${lagsim.skipUnitTests}</skipTests>
-            </configuration>
-          </execution>
           <execution>
             <!-- The Fiji commands run through IJ.run in ImageJ patched for headless use, as Fiji's
                  headless mode does; the patching must happen before any ImageJ class loads, so these
@@ -112,6 +105,8 @@
             <configuration>
               <argLine>-Xmx3g -javaagent:${net.imagej:ij1-patcher:jar}=init --add-opens=java.base/java.lang=ALL-UNNAMED -Djava.awt.headless=true -Dij1.plugin.dirs=${project.build.outputDirectory} -Duser.home=${project.build.directory}/plugin-test-home</argLine>
               <excludes combine.self="override"/>
+              <excludedGroups combine.self="override"/>
+              <groups>headless</groups>
               <includes>
                 <include>org/lagsim/plugins/headless/**</include>
               </includes>

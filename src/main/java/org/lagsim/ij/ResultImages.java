@@ -55,6 +55,7 @@ public final class ResultImages {
             if (info != null) ci.setProperty("Info", info);
             return ci;
         }
+        if (!source.getProcessor().isDefaultLut()) imp.setLut(source.getProcessor().getLut());
         imp.resetDisplayRange();
         return imp;
     }

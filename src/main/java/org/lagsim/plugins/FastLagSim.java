@@ -109,6 +109,13 @@ public final class FastLagSim implements PlugIn {
                 s.customPixelNm = d.nextNumber();
             }
             if (emission == null) emission = d.nextString();
+            LagSimSettings.parseEmissions(emission);
+            // Remember the answers as the next defaults (also of the LAG SIM dialog).
+            saved.lens = lens;
+            saved.customNa = s.customNa;
+            saved.customPixelNm = s.customPixelNm;
+            saved.emissions = emission;
+            saved.save();
         }
         s.lens = lens;
         s.emissions = emission;

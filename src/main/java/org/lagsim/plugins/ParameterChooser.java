@@ -37,6 +37,9 @@ public final class ParameterChooser implements PlugIn {
         Commands.guarded(COMMAND, () -> {
             ImagePlus imp = Commands.activeImage(null, COMMAND);
             boolean loop = Macro.getOptions() == null && !CommandDialog.isHeadless();
+            // The frame and comparison chosen stay in the window from one Test! to the next.
+            int c = Math.min(imp.getC(), imp.getNChannels()), z = 1, t = 1;
+            String title = DEFAULT_COMPARISON;
             do {
                 LagSimSettings s = LagSimSettings.load();
                 String fromName = IjReconstruction.emissionsFromName(imp);
@@ -44,15 +47,17 @@ public final class ParameterChooser implements PlugIn {
                 d.message("Test filter parameters on one SIM frame (or the selected region); results go to a comparison stack.");
                 SettingsFields.addOptics(d, s, fromName);
                 SettingsFields.addFilters(d, s.filters);
-                d.number("Channel to test", Math.min(imp.getC(), imp.getNChannels()), 0, "");
-                d.number("Slice to test (SIM frame z)", 1, 0, "");
-                d.number("Time point to test (SIM frame t)", 1, 0, "");
-                d.string("Comparison window title", DEFAULT_COMPARISON);
+                d.number("Channel to test", c, 0, "");
+                d.number("Slice to test (SIM frame z)", z, 0, "");
+                d.number("Time point to test (SIM frame t)", t, 0, "");
+                d.string("Comparison window title", title);
                 if (!d.show()) return;
                 SettingsFields.readOptics(d, s);
                 s.filters = SettingsFields.readFilters(d);
-                int c = (int) d.nextNumber(), z = (int) d.nextNumber(), t = (int) d.nextNumber();
-                String title = d.nextString();
+                c = (int) d.nextNumber();
+                z = (int) d.nextNumber();
+                t = (int) d.nextNumber();
+                title = d.nextString();
                 s.save();
                 ImagePlus cmp = test(imp, s, c, z, t, SimImages.roiBounds(imp), title);
                 if (!loop) break;

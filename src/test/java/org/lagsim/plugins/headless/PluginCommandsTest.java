@@ -10,6 +10,7 @@ import ij.macro.Interpreter;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.BeforeEach;
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.lagsim.batch.AdaptiveDefaults;
@@ -44,6 +45,7 @@ import static org.junit.jupiter.api.Assertions.*;
  * use by ij1-patcher (this JVM is started with its agent, see pom.xml), on simulated
  * 2 channel x 3 slice x 2 frame raw hyperstacks of 128 px.
  */
+@Tag("headless")
 class PluginCommandsTest {
     static final String TITLE = "cells_488_561.tif";
     static final double[] EMISSION = {525, 600};
