@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # CI check of the headless macro route: simulates a folder of raw SIM files, reconstructs it with
 # scripts/reconstruct-folder.ijm through scripts/run-macro.sh, and checks that every raw file has
-# a name_SIM.tif at twice its width and height plus a name_SIM.json. Exits non-zero otherwise.
+# a name_SIM.tif at twice its width and height plus a name_SIM.json; then, when xvfb-run exists,
+# reconstructs one file with scripts/reconstruct-one-file.ijm in plain ImageJ under Xvfb and checks
+# it the same way. Exits non-zero otherwise.
 #   scripts/ci-macro-check.sh        (LAGSIM_MVN_ARGS=-o to build offline)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -43,16 +45,28 @@ for (i = 0; i < list.length; i++) {
   base = substring(name, 0, lastIndexOf(name, "."));
   open(a[0] + "/" + name); w = getWidth(); h = getHeight(); s = nSlices; close();
   out = a[1] + "/" + base + "_SIM.tif";
-  if (!File.exists(out) || !File.exists(a[1] + "/" + base + "_SIM.json")) { print("CHECK FAIL " + name + ": result missing"); continue; }
+  if (!File.exists(out) || (a.length < 3 && !File.exists(a[1] + "/" + base + "_SIM.json"))) { print("CHECK FAIL " + name + ": result missing"); continue; }
   open(out); W = getWidth(); H = getHeight(); S = nSlices; close();
   if (W == 2 * w && H == 2 * h && S * 9 == s) print("CHECK OK " + name + " " + w + "x" + h + " -> " + W + "x" + H);
   else print("CHECK FAIL " + name + ": " + w + "x" + h + "x" + s + " -> " + W + "x" + H + "x" + S);
 }
 IJM
 "$root/scripts/run-macro.sh" "$work/check.ijm" "$work/raw,$work/out" | tee "$work/check.txt"
+expected=$n
+# Plain ImageJ on a virtual display (no patcher), when xvfb-run is there: one file.
+if command -v xvfb-run > /dev/null; then
+  mkdir -p "$work/raw1"
+  cp "$work/raw/cells1_488.tif" "$work/raw1/"
+  LAGSIM_XVFB=1 LAGSIM_TIMEOUT=300 "$root/scripts/run-macro.sh" "$root/scripts/reconstruct-one-file.ijm" \
+    "$work/raw1/cells1_488.tif,$work/out1,100X oil TIRF,525,TIRF-SIM" | tee -a "$work/log.txt"
+  "$root/scripts/run-macro.sh" "$work/check.ijm" "$work/raw1,$work/out1,nojson" | tee -a "$work/check.txt"
+  expected=$((n + 1))
+else
+  echo "ci-macro-check: xvfb-run not found, skipping the plain-ImageJ run (apt-get install -y xvfb)"
+fi
 ok=$(grep -c '^CHECK OK' "$work/check.txt" || true)
-if [ "$ok" -ne "$n" ] || grep -q '^CHECK FAIL' "$work/check.txt" || grep -q 'ERROR' "$work/log.txt"; then
-  echo "ci-macro-check: FAILED ($ok of $n results correct)" >&2
+if [ "$ok" -ne "$expected" ] || grep -q '^CHECK FAIL' "$work/check.txt" || grep -q 'ERROR' "$work/log.txt"; then
+  echo "ci-macro-check: FAILED ($ok of $expected results correct)" >&2
   exit 1
 fi
-echo "ci-macro-check: OK ($n raw files reconstructed headless at 2x size)"
+echo "ci-macro-check: OK ($ok results at 2x size: $n in patched headless ImageJ, the rest in plain ImageJ under Xvfb)"

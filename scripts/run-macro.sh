@@ -4,6 +4,8 @@
 #   scripts/run-macro.sh MACRO.ijm [ARG]
 # The plugin jar and its dependencies are built into $LAGSIM_BUILD_DIR (default target/); set
 # LAGSIM_SKIP_BUILD=1 to reuse an earlier build, LAGSIM_MVN_ARGS=-o to build offline.
+# LAGSIM_XVFB=1 runs plain (unpatched) ImageJ on a virtual display instead (needs xvfb-run), under
+# a timeout (LAGSIM_TIMEOUT, default 600 s), because a dialog left open there waits forever.
 # ImageJ's -batch always exits 0, also after a macro error: check the macro's outputs.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -36,5 +38,10 @@ cp "$jar" "$plugins/"
 cp_list="$plugins/$(basename "$jar")"
 for f in "$build"/lib/*.jar; do cp_list="$cp_list:$f"; done
 
+if [ -n "${LAGSIM_XVFB:-}" ]; then
+  cp_plain="$(echo "$cp_list" | tr ':' '\n' | grep -v ij1-patcher | paste -s -d ':')"
+  exec timeout "${LAGSIM_TIMEOUT:-600}" xvfb-run -a java -Xmx${LAGSIM_XMX:-4g} -Dplugins.dir="$imagej" -cp "$cp_plain" \
+    ij.ImageJ -batch "$macro" "$arg"
+fi
 exec java -Xmx${LAGSIM_XMX:-4g} --add-opens=java.base/java.lang=ALL-UNNAMED -javaagent:"$patcher"=init \
   -Djava.awt.headless=true -Dplugins.dir="$imagej" -cp "$cp_list" ij.ImageJ -batch "$macro" "$arg"
