@@ -10,6 +10,7 @@ import ij.macro.Interpreter;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.BeforeEach;
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.lagsim.batch.AdaptiveDefaults;
@@ -44,6 +45,7 @@ import static org.junit.jupiter.api.Assertions.*;
  * use by ij1-patcher (this JVM is started with its agent, see pom.xml), on simulated
  * 2 channel x 3 slice x 2 frame raw hyperstacks of 128 px.
  */
+@Tag("headless")
 class PluginCommandsTest {
     static final String TITLE = "cells_488_561.tif";
     static final double[] EMISSION = {525, 600};
@@ -197,6 +199,30 @@ class PluginCommandsTest {
         // The LAG SIM dialog now starts from the tested parameters: a run without wiener= uses 0.2.
         IJ.run(raw, "LAG SIM dialog", "lens=[100X oil TIRF] emission=525,600 estimation_slice=0");
         assertTrue(result("cells_488_561_SIM").getInfoProperty().contains("Wiener parameter=0.2"), result("cells_488_561_SIM").getInfoProperty());
+    }
+
+    @Test
+    void anglesFastestDataAreDetectedAndGiveTheSameResult() {
+        IJ.run(raw, "Fast LAG SIM", "");
+        float[] expected = pixels(result("cells_488_561_SIM"), 2, 2, 1).clone();
+        ImagePlus af = TestStacks.hyperstack("af_488_561.tif", 2, 3, 2, 128, RawOrder.ANGLES_FASTEST);
+        IJ.run(af, "Fast LAG SIM", "");
+        assertTrue(log().contains("raw order detected: angles fastest"), log());
+        assertArrayEquals(expected, pixels(result("af_488_561_SIM"), 2, 2, 1));
+    }
+
+    @Test
+    void parameterChooserTestsTheSelectedRegion() {
+        raw.setRoi(10, 20, 96, 80);
+        try {
+            IJ.run(raw, "Parameter chooser", "lens=[100X oil TIRF] emission=525,600 channel=1 slice=2 time=2 comparison=[roi test]");
+        } finally {
+            raw.deleteRoi();
+        }
+        ImagePlus cmp = result("roi test");
+        assertEquals(192, cmp.getWidth());
+        assertEquals(160, cmp.getHeight());
+        assertTrue(cmp.getStack().getSliceLabel(1).endsWith("[c1 z2 t2]"), cmp.getStack().getSliceLabel(1));
     }
 
     @Test
