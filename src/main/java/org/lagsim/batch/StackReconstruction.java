@@ -1,5 +1,9 @@
 package org.lagsim.batch;
 
+import org.lagsim.estimate.EstimationResult;
+import org.lagsim.estimate.QualityReport;
+import org.lagsim.optics.Lens;
+import org.lagsim.optics.ResolutionTable;
 import org.lagsim.estimate.IlluminationEstimator;
 import org.lagsim.estimate.IlluminationParameters;
 import org.lagsim.layout.RawLayout;
@@ -98,9 +102,12 @@ public final class StackReconstruction {
         f.validateData();
         double bg = req.estimateBackground() ? Background.estimate(f) : req.background();
         Optics o = req.optics(c);
-        IlluminationParameters p = IlluminationEstimator.estimate(f, o, bg, req.estimationSettings(c));
+        EstimationResult r = IlluminationEstimator.estimateDetailed(f, o, bg, req.estimationSettings(c));
+        IlluminationParameters p = r.parameters();
         FilterSettings fs = req.adaptiveWiener() ? AdaptiveDefaults.adapt(req.filters(), f, bg, o, p) : req.filters();
-        return new ChannelEstimate(c, z, t, bg, p, fs, new QualityReport(c, o, req.lens(), req.mode(), p));
+        double expected = req.lens() == Lens.CUSTOM ? Double.NaN : ResolutionTable.expectedGain(req.lens(), o.emissionNm(), req.mode());
+        String from = req.lens().label() + " lens in " + req.mode().label() + " mode";
+        return new ChannelEstimate(c, z, t, bg, p, fs, new QualityReport(c, o, expected, from, p, r));
     }
 
     /** The slice whose widefield image is sharpest (Sharpness), at frame t. */

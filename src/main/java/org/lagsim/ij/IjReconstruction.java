@@ -5,7 +5,7 @@ import ij.ImagePlus;
 import ij.io.FileInfo;
 import org.lagsim.batch.Cancellation;
 import org.lagsim.batch.ProgressListener;
-import org.lagsim.batch.QualityReport;
+import org.lagsim.estimate.QualityReport;
 import org.lagsim.batch.ReconstructionRequest;
 import org.lagsim.batch.StackReconstruction;
 import org.lagsim.estimate.AngleParameters;

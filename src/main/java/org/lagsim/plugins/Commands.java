@@ -4,7 +4,7 @@ import ij.IJ;
 import ij.ImagePlus;
 import ij.WindowManager;
 import org.lagsim.batch.Cancellation;
-import org.lagsim.batch.QualityReport;
+import org.lagsim.estimate.QualityReport;
 import org.lagsim.batch.StackReconstruction;
 import org.lagsim.ij.CommandDialog;
 

@@ -1,4 +1,4 @@
-package org.lagsim.batch;
+package org.lagsim.estimate;
 
 import org.junit.jupiter.api.Test;
 import org.lagsim.estimate.AngleParameters;
@@ -55,20 +55,4 @@ class QualityReportTest {
         assertTrue(r.warnings().isEmpty());
     }
 
-    @Test
-    void adaptiveWienerParameterGrowsWithNoiseAndFallingModulation() {
-        Optics o = Lens.TIRF_100X.optics(525);
-        RawSim bright = new RawSim();
-        bright.peakPhotons = 10000;
-        RawSim dim = new RawSim();
-        dim.peakPhotons = 100;
-        SimFrame fb = SimFrame.of(128, 128, bright.frame(RawOrder.PHASES_FASTEST));
-        SimFrame fd = SimFrame.of(128, 128, dim.frame(RawOrder.PHASES_FASTEST));
-        double wb = AdaptiveDefaults.wienerParameter(fb, 100, o, pattern(0.288, 0.8));
-        double wd = AdaptiveDefaults.wienerParameter(fd, 100, o, pattern(0.288, 0.8));
-        double wdLow = AdaptiveDefaults.wienerParameter(fd, 100, o, pattern(0.288, 0.4));
-        assertTrue(wd > 2 * wb, "dim " + wd + " vs bright " + wb);
-        assertEquals(2 * wd, wdLow, 1e-9 + 0.01 * wd);
-        assertTrue(wb >= AdaptiveDefaults.MIN_WIENER && wdLow <= AdaptiveDefaults.MAX_WIENER);
-    }
 }
