@@ -89,7 +89,7 @@ class FilterSchemesTest {
             double hW = honeycomb(noisy, clean, scale, FilterSettings.DEFAULT);
             double hRW = honeycomb(noisy, clean, scale, scheme(FilterScheme.RL_WIENER, false));
             System.out.printf("seed %d, peak 100 photons: noise energy at k, 2k: Wiener out %.4g, RL in + Wiener out %.4g (ratio %.2f)%n", seed, hW, hRW, hRW / hW);
-            assertTrue(hRW < 0.95 * hW, "seed " + seed + ": RL in + Wiener out honeycomb energy " + hRW + " should be below Wiener out's " + hW);
+            assertTrue(hRW < 0.85 * hW, "seed " + seed + ": RL in + Wiener out honeycomb energy " + hRW + " should be below Wiener out's " + hW);
         }
     }
 
@@ -144,10 +144,11 @@ class FilterSchemesTest {
                     sc.label(), off[0], off[1], on[0], on[1], off[2], on[2], wfError, off[3], on[3]);
             assertTrue(off[0] > 0.5 && off[1] > 0.5, sc.label() + ": without attenuation the layer should remain, kept only " + off[0] + " / " + off[1]);
             assertTrue(on[0] < 0.2 && on[1] < 0.2, sc.label() + ": attenuation kept " + on[0] + " of the layer's flux and " + on[1] + " of its rms; at least 80 % should go");
-            // In-focus structures stay resolved: still far closer to the truth than widefield. (They do
-            // move further from it than without attenuation, see the printed errors: the plan's
-            // Wiener denominator uses the notched OTF squared, which leaves the low frequencies uneven.)
-            assertTrue(on[2] < 0.8 * wfError, sc.label() + ": in-focus error with attenuation " + on[2] + " is close to widefield's " + wfError);
+            // In-focus structures are kept: the notch enters the Wiener denominator once (as a weight),
+            // so the in-focus transfer stays flat and its error barely moves (measured 0.504 -> 0.504
+            // Wiener out, 0.407 -> 0.432 RL in + Wiener out), far below widefield's.
+            assertTrue(on[2] < 1.1 * off[2], sc.label() + ": in-focus error with attenuation " + on[2] + " vs " + off[2] + " without");
+            assertTrue(on[2] < 0.7 * wfError, sc.label() + ": in-focus error with attenuation " + on[2] + " is close to widefield's " + wfError);
         }
     }
 
