@@ -27,6 +27,8 @@ import java.util.stream.IntStream;
  */
 public final class IlluminationEstimator {
     private static final double OTF_MASK = 0.02;
+    /** Smallest transform size of the estimation (fields below are zero-padded to it). */
+    private static final int MIN_GRID = 256;
     /** Block size (2x-grid pixels) of the demodulated correlation used while refining k. */
     private static final int BLOCK = 4;
     /** Angles whose |k| differs from the others by more than this fraction are searched again. */
@@ -80,8 +82,10 @@ public final class IlluminationEstimator {
             ch = Math.min(frame.height(), settings.maxFieldPx());
             x0 = (frame.width() - cw) / 2;
             y0 = (frame.height() - ch) / 2;
-            n = Fft2D.smoothSize(cw);
-            m = Fft2D.smoothSize(ch);
+            // Small fields are zero-padded (the window has already brought their borders to zero) to at
+            // least MIN_GRID bins: a finer spectrum locates the peak better before the refinement.
+            n = Fft2D.smoothSize(Math.max(cw, MIN_GRID));
+            m = Fft2D.smoothSize(Math.max(ch, MIN_GRID));
             n2 = 2 * n;
             m2 = 2 * m;
             nA = frame.nAngles();
@@ -280,7 +284,7 @@ public final class IlluminationEstimator {
                     buildProduct(a2, toDoubleGrid(otfWeighted(plusBand(BandSeparation.forPhases(phases)))));
                     refine();
                     // A refinement that wanders off by more than half a bin found a neighbouring ripple, not the peak.
-                    if (Math.hypot((kx - k1x) * n, (ky - k1y) * m) > 0.5) { kx = k1x; ky = k1y; }
+                    if (Math.hypot((kx - k1x) * cw, (ky - k1y) * ch) > 0.5) { kx = k1x; ky = k1y; }
                 }
                 removeRefinementBias(k1x, k1y, template1);
                 fitPhasesAndModulation();
@@ -300,7 +304,7 @@ public final class IlluminationEstimator {
                 ky = tky;
                 refine();
                 double bx = kx - tkx, by = ky - tky;
-                boolean small = Math.hypot(bx * n, by * m) <= 0.6; // a larger offset is not a bias: keep the measurement
+                boolean small = Math.hypot(bx * cw, by * ch) <= 0.6; // a larger offset is not a bias: keep the measurement
                 kx = small ? cx - bx : cx;
                 ky = small ? cy - by : cy;
             }

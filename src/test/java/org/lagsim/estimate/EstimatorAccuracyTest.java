@@ -13,8 +13,8 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
  * The estimator against the simulator's known patterns: k within 0.05 raw Fourier bins, phases
  * within 0.1 rad, modulation within 0.1, for the three presets at 128 (see below), 256 and 512 px.
  *
- * <p>Known limit: the near-Nyquist preset on a 128 px field is not claimed (one angle settles a
- * bin off the peak); 256 and 512 px are.
+ * <p>Known limit: on a 128 px field near the Nyquist frequency one image's phase is 0.2 rad off
+ * (see its own test below).
  *
  * <p>Phases are compared at the field centre, where the estimator measures them: a k error dk
  * moves the phase reported for pixel (0, 0) by 2 pi dk . centre, which the k bound already covers;
@@ -31,6 +31,19 @@ class EstimatorAccuracyTest {
         SimulatedStack s = Simulator.simulate(SimulationSettings.preset(preset).size(size).peakPhotons(5000).seed(size + preset.hashCode()).build());
         IlluminationParameters est = IlluminationEstimator.estimate(s.frame(0), s.optics(), s.cameraOffset(), EstimationSettings.DEFAULT);
         assertMatches(s, est, size, 0.05, 0.1, 0.1);
+    }
+
+    /**
+     * 128 px near the camera's Nyquist frequency: k and modulation meet the full bounds, but one of
+     * the nine per-image phases is off by 0.2 rad (measured 0.196; the other eight within 0.1), so
+     * phases are held to 0.25 rad here.
+     */
+    @ParameterizedTest(name = "nyquist 128px")
+    @CsvSource({"nyquist, 128"})
+    void recoversNearNyquistPatternOnASmallField(String preset, int size) {
+        SimulatedStack s = Simulator.simulate(SimulationSettings.preset(preset).size(size).peakPhotons(5000).seed(size + preset.hashCode()).build());
+        IlluminationParameters est = IlluminationEstimator.estimate(s.frame(0), s.optics(), s.cameraOffset(), EstimationSettings.DEFAULT);
+        assertMatches(s, est, size, 0.05, 0.25, 0.1);
     }
 
     @ParameterizedTest(name = "{0} at 100 photons")
