@@ -1,31 +1,16 @@
 package org.lagsim.batch;
 
 import org.junit.jupiter.api.Test;
-import org.lagsim.estimate.AngleParameters;
-import org.lagsim.estimate.IlluminationParameters;
 import org.lagsim.layout.RawOrder;
 import org.lagsim.optics.Lens;
 import org.lagsim.optics.Optics;
-import org.lagsim.optics.ResolutionTable;
-import org.lagsim.optics.SlmMode;
 import org.lagsim.recon.SimFrame;
+import org.lagsim.testdata.Patterns;
 import org.lagsim.testdata.RawSim;
-
-import java.util.ArrayList;
-import java.util.List;
 
 import static org.junit.jupiter.api.Assertions.*;
 
 class AdaptiveDefaultsTest {
-    private static IlluminationParameters pattern(double k, double m) {
-        List<AngleParameters> a = new ArrayList<>();
-        for (int i = 0; i < 3; i++) {
-            double th = 0.3 + i * Math.PI / 3;
-            a.add(new AngleParameters(k * Math.cos(th), k * Math.sin(th), AngleParameters.equidistantPhases(0, 3), m));
-        }
-        return new IlluminationParameters(a);
-    }
-
     @Test
     void adaptiveWienerParameterGrowsWithNoiseAndFallingModulation() {
         Optics o = Lens.TIRF_100X.optics(525);
@@ -35,9 +20,9 @@ class AdaptiveDefaultsTest {
         dim.peakPhotons = 100;
         SimFrame fb = SimFrame.of(128, 128, bright.frame(RawOrder.PHASES_FASTEST));
         SimFrame fd = SimFrame.of(128, 128, dim.frame(RawOrder.PHASES_FASTEST));
-        double wb = AdaptiveDefaults.wienerParameter(fb, 100, o, pattern(0.288, 0.8));
-        double wd = AdaptiveDefaults.wienerParameter(fd, 100, o, pattern(0.288, 0.8));
-        double wdLow = AdaptiveDefaults.wienerParameter(fd, 100, o, pattern(0.288, 0.4));
+        double wb = AdaptiveDefaults.wienerParameter(fb, 100, o, Patterns.threeAngles(0.288, 0.8));
+        double wd = AdaptiveDefaults.wienerParameter(fd, 100, o, Patterns.threeAngles(0.288, 0.8));
+        double wdLow = AdaptiveDefaults.wienerParameter(fd, 100, o, Patterns.threeAngles(0.288, 0.4));
         assertTrue(wd > 2 * wb, "dim " + wd + " vs bright " + wb);
         assertEquals(2 * wd, wdLow, 1e-9 + 0.01 * wd);
         assertTrue(wb >= AdaptiveDefaults.MIN_WIENER && wdLow <= AdaptiveDefaults.MAX_WIENER);

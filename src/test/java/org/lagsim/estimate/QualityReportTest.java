@@ -1,36 +1,20 @@
 package org.lagsim.estimate;
 
 import org.junit.jupiter.api.Test;
-import org.lagsim.estimate.AngleParameters;
-import org.lagsim.estimate.IlluminationParameters;
-import org.lagsim.layout.RawOrder;
 import org.lagsim.optics.Lens;
 import org.lagsim.optics.Optics;
 import org.lagsim.optics.ResolutionTable;
 import org.lagsim.optics.SlmMode;
-import org.lagsim.recon.SimFrame;
-import org.lagsim.testdata.RawSim;
-
-import java.util.ArrayList;
-import java.util.List;
+import org.lagsim.testdata.Patterns;
 
 import static org.junit.jupiter.api.Assertions.*;
 
 class QualityReportTest {
-    private static IlluminationParameters pattern(double k, double m) {
-        List<AngleParameters> a = new ArrayList<>();
-        for (int i = 0; i < 3; i++) {
-            double th = 0.3 + i * Math.PI / 3;
-            a.add(new AngleParameters(k * Math.cos(th), k * Math.sin(th), AngleParameters.equidistantPhases(0, 3), m));
-        }
-        return new IlluminationParameters(a);
-    }
-
     @Test
     void theExpectedPatternGivesNoWarning() {
         Optics o = Lens.TIRF_100X.optics(525);
         double k = ResolutionTable.expectedPatternCyclesPerPx(Lens.TIRF_100X, 525, SlmMode.SIM);
-        QualityReport r = new QualityReport(0, o, Lens.TIRF_100X, SlmMode.SIM, pattern(k, 0.8));
+        QualityReport r = new QualityReport(0, o, Lens.TIRF_100X, SlmMode.SIM, Patterns.threeAngles(k, 0.8));
         assertTrue(r.warnings().isEmpty(), r.text());
         assertEquals(1.78, r.angles().get(0).gain, 1e-6);
         assertEquals(65 / k, r.angles().get(0).periodNm, 1e-6);
@@ -41,7 +25,7 @@ class QualityReportTest {
         Optics o = Lens.TIRF_100X.optics(525);
         double k = ResolutionTable.expectedPatternCyclesPerPx(Lens.TIRF_100X, 525, SlmMode.TIRF_SIM);
         // TIRF-SIM pattern (gain 2.04) while the user set SIM mode (1.78 expected): 15 % off
-        QualityReport r = new QualityReport(1, o, Lens.TIRF_100X, SlmMode.SIM, pattern(k, 0.3));
+        QualityReport r = new QualityReport(1, o, Lens.TIRF_100X, SlmMode.SIM, Patterns.threeAngles(k, 0.3));
         assertEquals(6, r.warnings().size(), r.text());
         assertTrue(r.lowModulation());
         assertTrue(r.warnings().get(0).contains("channel 2 angle 1") && r.warnings().get(0).contains("2.04") && r.warnings().get(0).contains("1.78"));
@@ -50,7 +34,7 @@ class QualityReportTest {
 
     @Test
     void aCustomLensHasNoExpectation() {
-        QualityReport r = new QualityReport(0, new Optics(1.4, 525, 80), Lens.CUSTOM, SlmMode.SIM, pattern(0.3, 0.9));
+        QualityReport r = new QualityReport(0, new Optics(1.4, 525, 80), Lens.CUSTOM, SlmMode.SIM, Patterns.threeAngles(0.3, 0.9));
         assertTrue(Double.isNaN(r.expectedGain()));
         assertTrue(r.warnings().isEmpty());
     }
