@@ -76,7 +76,7 @@ public final class ReconstructionPlan {
                 double fy = Spectra.frequency(v, hp) + dy / hp;
                 for (int u = 0; u < wp; u++) {
                     double fx = Spectra.frequency(u, wp) + dx / wp;
-                    double o = weightedOtf(fx, fy, fc);
+                    double o = weightedOtf(fx, fy);
                     if (o == 0) continue;
                     src[n] = v * wp + u;
                     int du = Fft2D.binOf(Fft2D.signedIndex(u, wp) - ix, w2);
@@ -96,7 +96,7 @@ public final class ReconstructionPlan {
             int n = 0;
             for (int v = 0; v < hp; v++)
                 for (int u = 0; u < wp; u++) {
-                    double o = weightedOtf(Spectra.frequency(u, wp), Spectra.frequency(v, hp), fc);
+                    double o = weightedOtf(Spectra.frequency(u, wp), Spectra.frequency(v, hp));
                     if (o == 0) continue;
                     src[n] = v * wp + u;
                     dst[n] = Fft2D.binOf(Fft2D.signedIndex(v, hp), h2) * w2 + Fft2D.binOf(Fft2D.signedIndex(u, wp), w2);
@@ -146,7 +146,7 @@ public final class ReconstructionPlan {
      * OTF used to weight a band at detection frequency (fx, fy) cycles/px: the detection OTF, times
      * the optical-sectioning notch around the band's own origin when OTF attenuation is on.
      */
-    private double weightedOtf(double fx, double fy, double fc) {
+    private double weightedOtf(double fx, double fy) {
         double o = dataOtf(fx, fy);
         if (o == 0 || !filters.attenuation()) return o;
         return o * notch(fx, fy);
@@ -176,18 +176,17 @@ public final class ReconstructionPlan {
      * order near its origin, is weighted down.
      */
     private float[] denominator() {
-        double fc = optics.cutoffCyclesPerPx();
         float[] den = new float[w2 * h2];
         int nA = params.nAngles();
         for (int v = 0; v < h2; v++) {
             double gy = Fft2D.signedIndex(v, h2) / (double) hp;
             for (int u = 0; u < w2; u++) {
                 double gx = Fft2D.signedIndex(u, w2) / (double) wp;
-                double s = nA * weightedOtf(gx, gy, fc) * dataOtf(gx, gy);
+                double s = nA * weightedOtf(gx, gy) * dataOtf(gx, gy);
                 for (int a = 0; a < nA; a++) {
                     AngleParameters ap = params.angle(a);
                     double px = gx + ap.kx(), py = gy + ap.ky(), mx = gx - ap.kx(), my = gy - ap.ky();
-                    s += weightedOtf(px, py, fc) * dataOtf(px, py) + weightedOtf(mx, my, fc) * dataOtf(mx, my);
+                    s += weightedOtf(px, py) * dataOtf(px, py) + weightedOtf(mx, my) * dataOtf(mx, my);
                 }
                 den[v * w2 + u] = (float) s;
             }
