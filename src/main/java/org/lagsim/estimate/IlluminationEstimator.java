@@ -581,7 +581,10 @@ public final class IlluminationEstimator {
                     // equidistant fit, which pools all images of the angle, is the more precise estimate.
                     double[] eq = equidistantFit(ph);
                     double tolerance = Math.max(EQUIDISTANT_TOLERANCE, 3 * sigma);
-                    if (!settings.perImagePhases() || !separable(ph) || maxDeviation(ph, eq) < tolerance) ph = eq;
+                    // Even then, keep them only if they separate the bands better: the +1 band must then
+                    // match the zero order moved to k more closely than with equidistant steps.
+                    if (!settings.perImagePhases() || !separable(ph) || maxDeviation(ph, eq) < tolerance
+                            || bandMatch(eq, c0k, wk) >= bandMatch(ph, c0k, wk)) ph = eq;
                     BandSeparation sep = BandSeparation.forPhases(ph);
                     java.util.Arrays.fill(zeroOrder, 0f);
                     for (int p = 0; p < nP; p++) {
@@ -662,6 +665,33 @@ public final class IlluminationEstimator {
                 double amp = Math.hypot(zr + wr, zi - wi);
                 double sigma = amp > 0 ? Math.sqrt(noisePerBin * varZ / 2) / amp * 2 : Math.PI;
                 return new double[] {Math.atan2(zi - wi, zr + wr), sigma};
+            }
+
+            /**
+             * Normalised match (0..1) of the +1 band separated with these phases, seen through the OTF
+             * at f - k, against the zero order moved to k, seen through the OTF at f.
+             */
+            double bandMatch(double[] ph, float[] c0k, float[] wk) {
+                BandSeparation sep = BandSeparation.forPhases(ph);
+                double nr = 0, ni = 0, mm = 0, dd = 0;
+                for (int i = 0; i < wk.length; i++) {
+                    if (wk[i] == 0) continue;
+                    double br = 0, bi = 0;
+                    for (int p = 0; p < nP; p++) {
+                        float[] s = spec[angle * nP + p];
+                        double cr = sep.plusRe(p), ci = sep.plusIm(p);
+                        br += cr * s[2 * i] - ci * s[2 * i + 1];
+                        bi += cr * s[2 * i + 1] + ci * s[2 * i];
+                    }
+                    br *= wk[i];
+                    bi *= wk[i];
+                    double ar = c0k[2 * i] * otf[i], ai = c0k[2 * i + 1] * otf[i];
+                    nr += ar * br + ai * bi;
+                    ni += ar * bi - ai * br;
+                    mm += ar * ar + ai * ai;
+                    dd += br * br + bi * bi;
+                }
+                return mm > 0 && dd > 0 ? (nr * nr + ni * ni) / (mm * dd) : 0;
             }
 
             double maxDeviation(double[] a, double[] b) {

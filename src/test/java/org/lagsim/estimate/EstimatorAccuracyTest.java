@@ -11,10 +11,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 /**
  * The estimator against the simulator's known patterns: k within 0.05 raw Fourier bins, phases
- * within 0.1 rad, modulation within 0.1, for the three presets at 128 (see below), 256 and 512 px.
- *
- * <p>Known limit: on a 128 px field near the Nyquist frequency one image's phase is 0.2 rad off
- * (see its own test below).
+ * within 0.1 rad, modulation within 0.1, for the three presets at 128, 256 and 512 px.
  *
  * <p>Phases are compared at the field centre, where the estimator measures them: a k error dk
  * moves the phase reported for pixel (0, 0) by 2 pi dk . centre, which the k bound already covers;
@@ -26,24 +23,11 @@ class EstimatorAccuracyTest {
     @CsvSource({
         "tirf100x, 128", "tirf100x, 256", "tirf100x, 512",
         "water60x, 128", "water60x, 256", "water60x, 512",
-        "nyquist, 256", "nyquist, 512"})
+        "nyquist, 128", "nyquist, 256", "nyquist, 512"})
     void recoversKPhaseAndModulationAtHighPhotonCounts(String preset, int size) {
         SimulatedStack s = Simulator.simulate(SimulationSettings.preset(preset).size(size).peakPhotons(5000).seed(size + preset.hashCode()).build());
         IlluminationParameters est = IlluminationEstimator.estimate(s.frame(0), s.optics(), s.cameraOffset(), EstimationSettings.DEFAULT);
         assertMatches(s, est, size, 0.05, 0.1, 0.1);
-    }
-
-    /**
-     * 128 px near the camera's Nyquist frequency: k and modulation meet the full bounds, but one of
-     * the nine per-image phases is off by 0.2 rad (measured 0.196; the other eight within 0.1), so
-     * phases are held to 0.25 rad here.
-     */
-    @ParameterizedTest(name = "nyquist 128px")
-    @CsvSource({"nyquist, 128"})
-    void recoversNearNyquistPatternOnASmallField(String preset, int size) {
-        SimulatedStack s = Simulator.simulate(SimulationSettings.preset(preset).size(size).peakPhotons(5000).seed(size + preset.hashCode()).build());
-        IlluminationParameters est = IlluminationEstimator.estimate(s.frame(0), s.optics(), s.cameraOffset(), EstimationSettings.DEFAULT);
-        assertMatches(s, est, size, 0.05, 0.25, 0.1);
     }
 
     @ParameterizedTest(name = "{0} at 100 photons")
@@ -60,8 +44,8 @@ class EstimatorAccuracyTest {
     void fitsEachImagesOwnPhaseWhenStepsAreNotEquidistant(String preset) {
         SimulatedStack s = Simulator.simulate(SimulationSettings.preset(preset).size(256).peakPhotons(5000).phaseStepErrorRad(0.4).seed(5).build());
         IlluminationParameters est = IlluminationEstimator.estimate(s.frame(0), s.optics(), s.cameraOffset(), EstimationSettings.DEFAULT);
-        // Steps off by up to 0.4 rad: each image's own phase is found within 0.12 rad (measured 0.101).
-        assertMatches(s, est, 256, 0.05, 0.12, 0.1);
+        // Steps off by up to 0.4 rad: each image's own phase is found.
+        assertMatches(s, est, 256, 0.05, 0.1, 0.1);
     }
 
     static void assertMatches(SimulatedStack s, IlluminationParameters est, int size, double maxDkBins, double maxPhase, double maxDm) {
