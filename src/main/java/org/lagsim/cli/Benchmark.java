@@ -65,7 +65,14 @@ final class Benchmark {
 
             double[] tp = time(warmup, reps, () -> ReconstructionPlan.create(size, size, optics, est[0], filters));
             out.println(line("plan", size, tp, "ms", reps));
+            long heap0 = usedHeapAfterGc();
             ReconstructionPlan plan = ReconstructionPlan.create(size, size, optics, est[0], filters);
+            long heap1 = usedHeapAfterGc();
+            long alloc0 = allocatedByThisThread();
+            plan.reconstruct(first, bg);
+            long alloc1 = allocatedByThisThread();
+            out.printf(Locale.ROOT, "  %-36s %4d px: plan holds %.1f MB; one frame allocates %s (freed after the frame)%n", "memory", size,
+                    (heap1 - heap0) / 1048576.0, alloc0 < 0 ? "(unknown on this JVM)" : String.format(Locale.ROOT, "%.1f MB", (alloc1 - alloc0) / 1048576.0));
             List<SimFrame> series = new ArrayList<>();
             for (int t = 0; t < frames; t++) series.add(stack.frame(t));
 
@@ -95,6 +102,24 @@ final class Benchmark {
             out.println("speed-up:");
             for (String r : ratios) out.println("  " + r);
         }
+    }
+
+    /** Heap in use after a full collection: what the objects alive at this point hold. */
+    private static long usedHeapAfterGc() {
+        Runtime rt = Runtime.getRuntime();
+        for (int i = 0; i < 3; i++) {
+            System.gc();
+            try { Thread.sleep(30); } catch (InterruptedException e) { Thread.currentThread().interrupt(); }
+        }
+        return rt.totalMemory() - rt.freeMemory();
+    }
+
+    /** Bytes allocated so far by the calling thread (HotSpot), or -1 where the JVM cannot tell. */
+    private static long allocatedByThisThread() {
+        java.lang.management.ThreadMXBean b = ManagementFactory.getThreadMXBean();
+        if (b instanceof com.sun.management.ThreadMXBean)
+            return ((com.sun.management.ThreadMXBean) b).getThreadAllocatedBytes(Thread.currentThread().getId());
+        return -1;
     }
 
     /** Other processes share the cores: a load above zero at the start or end means the timings are pessimistic. */
