@@ -6,7 +6,10 @@ import org.lagsim.estimate.IlluminationEstimator;
 import org.lagsim.estimate.IlluminationParameters;
 import org.lagsim.estimate.ParametersJson;
 import org.lagsim.ij.TiffIO;
+import org.lagsim.optics.Lens;
 import org.lagsim.optics.Optics;
+import org.lagsim.optics.ResolutionTable;
+import org.lagsim.optics.SlmMode;
 import org.lagsim.recon.Background;
 import org.lagsim.recon.FilterScheme;
 import org.lagsim.recon.FilterSettings;
@@ -151,7 +154,9 @@ public final class Main {
 
     /** Optics, estimation frame and background: shared by every command that reads raw data. */
     private static Options frameOptions(Options o) {
-        return o.value("--na", "NA", "numerical aperture, e.g. 1.49 (required)")
+        return o.value("--lens", "LENS", "LAG SIM lens preset: 60x (water, NA 1.2, 108 nm) or 100x (oil TIRF, NA 1.49, 65 nm); sets NA and pixel size unless given, and the expected gain")
+                .value("--slm", "MODE", "SLM mode with --lens: sim (default) or tirf-sim, for the expected gain of Table 2.1")
+                .value("--na", "NA", "numerical aperture, e.g. 1.49 (required without --lens)")
                 .value("--emission", "NM", "emission wavelength in nm, e.g. 525 (required)")
                 .value("--pixel", "NM", "pixel size at the sample in nm (default: from the TIFF calibration)")
                 .value("--estimate-frame", "N", "frame whose parameters are used for all (1-based, default 1)")
@@ -269,11 +274,39 @@ public final class Main {
         return new Raw(in, img, frames);
     }
 
+    /** The --lens preset, or null when none is given. */
+    static Lens lens(Options.Parsed p) throws CliException {
+        if (!p.has("--lens")) return null;
+        String v = p.required("--lens").trim().toLowerCase(Locale.ROOT);
+        if (v.startsWith("60")) return Lens.WATER_60X;
+        if (v.startsWith("100")) return Lens.TIRF_100X;
+        throw CliException.input("--lens " + v + " is not a LAG SIM lens: use 60x or 100x, or give --na and --pixel");
+    }
+
+    /** Gain expected from Table 2.1 for --lens, --slm and the emission; NaN without --lens. */
+    static double expectedGain(Options.Parsed p, Optics optics) throws CliException {
+        Lens lens = lens(p);
+        if (lens == null) return Double.NaN;
+        SlmMode mode;
+        try {
+            mode = SlmMode.fromLabel(p.string("--slm", "sim"));
+        } catch (IllegalArgumentException e) {
+            throw CliException.input("--slm: " + e.getMessage());
+        }
+        return ResolutionTable.expectedGain(lens, optics.emissionNm(), mode);
+    }
+
+    static String expectedFrom(Options.Parsed p) throws CliException {
+        Lens lens = lens(p);
+        return lens == null ? "" : lens.label() + " lens in " + p.string("--slm", "sim").toUpperCase(Locale.ROOT) + " mode";
+    }
+
     static Optics optics(Options.Parsed p, TiffIO.Image img) throws CliException {
-        double na = p.number("--na", Double.NaN), em = p.number("--emission", Double.NaN);
+        Lens lens = lens(p);
+        double na = p.number("--na", lens == null ? Double.NaN : lens.na()), em = p.number("--emission", Double.NaN);
         if (Double.isNaN(na)) p.required("--na");
         if (Double.isNaN(em)) p.required("--emission");
-        double px = p.number("--pixel", img.pixelNm());
+        double px = p.number("--pixel", !Double.isNaN(img.pixelNm()) || lens == null ? img.pixelNm() : lens.pixelNm());
         if (Double.isNaN(px))
             throw CliException.input("the TIFF has no pixel size calibration: give --pixel NM (pixel size at the sample, e.g. 65)");
         return new Optics(na, em, px);
@@ -315,7 +348,7 @@ public final class Main {
             EstimationResult r = IlluminationEstimator.estimateDetailed(ref, optics, bg, estimationSettings(p));
             params = r.parameters();
             out.printf(Locale.ROOT, "estimated on frame %d in %.0f ms%n", ef + 1, (System.nanoTime() - t0) / 1e6);
-            report = Report.format(r, optics);
+            report = Report.format(r, optics, expectedGain(p, optics), expectedFrom(p));
         }
         out.println(optics);
         out.printf(Locale.ROOT, "background %.2f ADU%s%n", bg, p.has("--background") ? "" : " (estimated)");
@@ -405,7 +438,7 @@ public final class Main {
         double ms = (System.nanoTime() - t0) / 1e6;
         out.println(optics);
         out.printf(Locale.ROOT, "frame %d, background %.2f ADU, estimated in %.0f ms%n", ef + 1, bg, ms);
-        out.println(Report.format(r, optics));
+        out.println(Report.format(r, optics, expectedGain(p, optics), expectedFrom(p)));
         if (p.has("--params-out")) {
             File po = new File(p.required("--params-out"));
             TiffIO.checkNotInput(po, raw.file);

@@ -5,12 +5,12 @@ import org.lagsim.estimate.IlluminationParameters;
 import org.lagsim.estimate.QualityReport;
 import org.lagsim.optics.Optics;
 
-/** The quality report as the commands print it (no lens preset on the command line, so no expected gain). */
+/** The quality report as the commands print it; the expected gain comes from --lens and --slm, when given. */
 final class Report {
     private Report() {}
 
-    static String format(EstimationResult r, Optics optics) {
-        return new QualityReport(0, optics, Double.NaN, "", r.parameters(), r).text().trim();
+    static String format(EstimationResult r, Optics optics, double expectedGain, String expectedFrom) {
+        return new QualityReport(0, optics, expectedGain, expectedFrom, r.parameters(), r).text().trim();
     }
 
     static String format(IlluminationParameters params, Optics optics) {

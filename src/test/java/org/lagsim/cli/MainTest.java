@@ -246,6 +246,25 @@ class MainTest {
     }
 
     @Test
+    void lensPresetSetsTheOpticsAndTheReportComparesWithTableTwoOne() throws Exception {
+        Path sim = dir.resolve("lens");
+        assertEquals(0, run("simulate", "--preset", "tirf100x", "--size", "128", "--seed", "3", "--out", sim.toString()).code());
+        String in = sim.resolve("raw.tif").toString();
+        // The 100X TIRF-SIM grating gives 2.04 (Table 2.1): the simulated pattern matches, no gain warning.
+        Result right = run("estimate", "--input", in, "--lens", "100x", "--slm", "tirf-sim", "--emission", "525");
+        assertEquals(0, right.code(), right.err());
+        assertTrue(right.out().contains("NA=1.490") && right.out().contains("expected resolution gain 2.04"), right.out());
+        assertFalse(right.out().contains("resolution gain of"), right.out());
+        // Claiming the normal SIM grating (1.78) must be flagged.
+        Result wrong = run("estimate", "--input", in, "--lens", "100x", "--slm", "sim", "--emission", "525");
+        assertEquals(0, wrong.code(), wrong.err());
+        assertTrue(wrong.out().contains("WARNING") && wrong.out().contains("1.78 is expected"), wrong.out());
+        Result bad = run("estimate", "--input", in, "--lens", "40x", "--emission", "525");
+        assertEquals(1, bad.code());
+        assertTrue(bad.err().contains("60x or 100x"), bad.err());
+    }
+
+    @Test
     void estimateRecoversTheWater60xPattern() throws Exception {
         double e = estimatedKError("water60x", 128, "1.2", "600");
         assertTrue(e < 0.05, "k error " + e + " raw Fourier pixels");
