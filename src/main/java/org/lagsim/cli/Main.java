@@ -5,6 +5,7 @@ import org.lagsim.estimate.EstimationSettings;
 import org.lagsim.estimate.IlluminationEstimator;
 import org.lagsim.estimate.IlluminationParameters;
 import org.lagsim.estimate.ParametersJson;
+import org.lagsim.fourier.Fft2D;
 import org.lagsim.ij.TiffIO;
 import org.lagsim.optics.Lens;
 import org.lagsim.optics.Optics;
@@ -50,6 +51,7 @@ public final class Main {
                     + "  benchmark    timings of estimation and reconstruction on simulated series\n";
 
     public static void main(String[] args) {
+        Fft2D.preferParallelFrames();
         int code = run(args, System.out, System.err);
         System.out.flush();
         System.exit(code);

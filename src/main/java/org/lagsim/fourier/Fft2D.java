@@ -12,15 +12,20 @@ import java.util.concurrent.Executors;
  * Complex 2D FFT on interleaved float arrays (re, im per pixel, row-major), over JTransforms.
  * Convention: forward F(u,v) = sum f(x,y) exp(-2 pi i (u x / w + v y / h)); inverse is scaled by 1/(w h).
  * Plans (twiddle tables) are cached per thread and size, because building one costs tens of ms at
- * 1024 px and JTransforms plans are not documented as safe to share between threads. JTransforms'
- * own threading is switched off: we parallelise across frames and angles, which scales better.
+ * 1024 px and JTransforms plans are not documented as safe to share between threads.
  */
 public final class Fft2D {
     private static final ThreadLocal<Map<Long, Fft2D>> CACHE = ThreadLocal.withInitial(HashMap::new);
 
-    static {
+    /**
+     * Makes JTransforms single-threaded with a daemon pool, for a process of our own that
+     * parallelises across frames and angles instead (the command line; one FFT per thread scales
+     * better on few cores, and JTransforms' default pool is non-daemon and would keep a JVM alive
+     * for a minute). JTransforms' settings are global, so the Fiji commands leave them alone: other
+     * plugins in the same Fiji may rely on its internal threading.
+     */
+    public static synchronized void preferParallelFrames() {
         ConcurrencyUtils.setNumberOfThreads(1);
-        // JTransforms' default pool is non-daemon and would keep a command-line JVM alive for a minute.
         ExecutorService daemonPool = Executors.newCachedThreadPool(r -> {
             Thread t = new Thread(r, "lagsim-fft");
             t.setDaemon(true);
