@@ -593,17 +593,11 @@ public final class IlluminationEstimator {
                         for (int i = 0; i < 2 * nm; i++) zeroOrder[i] += z * s[i];
                     }
                 }
-                BandSeparation sep = BandSeparation.forPhases(ph);
+                float[] plus = plusBand(BandSeparation.forPhases(ph));
                 double nr = 0, ni = 0, den = 0, noise = 0;
                 for (int i = 0; i < nm; i++) {
                     if (wk[i] == 0) continue;
-                    double br = 0, bi = 0;
-                    for (int p = 0; p < nP; p++) {
-                        float[] s = spec[angle * nP + p];
-                        double cr = sep.plusRe(p), ci = sep.plusIm(p);
-                        br += cr * s[2 * i] - ci * s[2 * i + 1];
-                        bi += cr * s[2 * i + 1] + ci * s[2 * i];
-                    }
+                    double br = plus[2 * i], bi = plus[2 * i + 1];
                     double h0 = otf[i], hs = wk[i];
                     double ar = c0k[2 * i] * h0, ai = c0k[2 * i + 1] * h0;   // model side: H(f) C0(f - k)
                     br *= hs; bi *= hs;                                    // data side: C+(f) H(f - k)
@@ -672,17 +666,11 @@ public final class IlluminationEstimator {
              * at f - k, against the zero order moved to k, seen through the OTF at f.
              */
             double bandMatch(double[] ph, float[] c0k, float[] wk) {
-                BandSeparation sep = BandSeparation.forPhases(ph);
+                float[] plus = plusBand(BandSeparation.forPhases(ph));
                 double nr = 0, ni = 0, mm = 0, dd = 0;
                 for (int i = 0; i < wk.length; i++) {
                     if (wk[i] == 0) continue;
-                    double br = 0, bi = 0;
-                    for (int p = 0; p < nP; p++) {
-                        float[] s = spec[angle * nP + p];
-                        double cr = sep.plusRe(p), ci = sep.plusIm(p);
-                        br += cr * s[2 * i] - ci * s[2 * i + 1];
-                        bi += cr * s[2 * i + 1] + ci * s[2 * i];
-                    }
+                    double br = plus[2 * i], bi = plus[2 * i + 1];
                     br *= wk[i];
                     bi *= wk[i];
                     double ar = c0k[2 * i] * otf[i], ai = c0k[2 * i + 1] * otf[i];
