@@ -95,9 +95,22 @@ public final class ReconstructionPlan {
      * the optical-sectioning notch around the band's own origin when OTF attenuation is on.
      */
     double weightedOtf(double fx, double fy) {
-        double o = dataOtf(fx, fy);
+        double o = bandWeight(fx, fy);
         if (o == 0 || !filters.attenuation()) return o;
         return o * notch(fx, fy);
+    }
+
+    /**
+     * A band's weight before the notch: its transfer function for the Wiener stage, the plain
+     * detection OTF for RL out. RL out needs a combined image whose point-spread function is
+     * (nearly) non-negative: weighting with the plain OTF keeps it so (the PSF's negative part is
+     * 0.2-1.3 % of the positive part), while weighting RL in's bands with RL's linearised transfer
+     * gave a flat-topped OTF with a steep edge whose PSF rings (negative part 21-29 %); the blurred
+     * estimate then went to zero beside bright structures, d / (H conv e) hit the floor, and RL in
+     * + RL out grew by 100x per step.
+     */
+    private double bandWeight(double fx, double fy) {
+        return filters.scheme().rlOut() ? optics.otf(fx, fy) : dataOtf(fx, fy);
     }
 
     /**
@@ -153,8 +166,8 @@ public final class ReconstructionPlan {
 
     /**
      * A plan for other filter settings on the same field, optics and parameters. The Wiener
-     * denominator depends on the band weights only (attenuation, RL in), not on the Wiener
-     * parameter, the apodisation or RL out, so a change of those alone reuses it: the Parameter
+     * denominator depends on the band weights only (attenuation, RL in, and after RL in also RL
+     * out), not on the Wiener parameter or the apodisation, so a change of those alone reuses it: the Parameter
      * chooser's usual test then costs a fraction of a new plan.
      */
     public ReconstructionPlan withFilters(FilterSettings f) {
@@ -162,7 +175,7 @@ public final class ReconstructionPlan {
         boolean sameWeights = f.attenuation() == filters.attenuation()
                 && (!f.attenuation() || f.attStrength() == filters.attStrength() && f.attFwhm() == filters.attFwhm())
                 && f.scheme().rlIn() == filters.scheme().rlIn()
-                && (!f.scheme().rlIn() || f.rlSteps() == filters.rlSteps());
+                && (!f.scheme().rlIn() || f.rlSteps() == filters.rlSteps() && f.scheme().rlOut() == filters.scheme().rlOut());
         return new ReconstructionPlan(width, height, optics, params, f, sameWeights ? keptDenominator.get() : null);
     }
 

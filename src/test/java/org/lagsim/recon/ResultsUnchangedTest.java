@@ -65,10 +65,7 @@ class ResultsUnchangedTest {
     static List<FilterSettings> settings() {
         List<FilterSettings> out = new ArrayList<>();
         FilterSettings.Builder b = FilterSettings.builder().wienerParameter(0.03).apoCutoff(1.9).apoStrength(0.9).rlSteps(4);
-        // RL in + RL out diverges from 2 steps on (the RL-out OTF after RL in has a PSF with negative
-        // lobes; a separate bug): compared at 1 step, where it is well defined.
-        for (FilterScheme s : FilterScheme.values()) out.add(b.scheme(s).attenuation(false).rlSteps(s == FilterScheme.RL_RL ? 1 : 4).build());
-        b.rlSteps(4);
+        for (FilterScheme s : FilterScheme.values()) out.add(b.scheme(s).attenuation(false).build());
         out.add(b.scheme(FilterScheme.WIENER).attenuation(true).build());
         out.add(b.scheme(FilterScheme.RL_WIENER).attenuation(true).build());
         return out;
