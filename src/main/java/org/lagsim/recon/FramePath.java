@@ -47,6 +47,8 @@ final class FramePath {
     private final int rawColumnFloats, fineColumnFloats;
     private final RichardsonLucy rlIn, rlOut;
     private final int rlSteps;
+    /** Per angle the weighted OTF at each ramped raw bin (v wp + u), last the zero bands' (see {@link #zeroOtf}). */
+    private final float[][] bandOtf;
     private final ConcurrentLinkedQueue<Work> idle = new ConcurrentLinkedQueue<>();
 
     /**
@@ -111,7 +113,7 @@ final class FramePath {
     /**
      * @param filter the plan's output filter on the 2x grid (FFT order); only read here
      */
-    FramePath(ReconstructionPlan plan, float[] filter, RichardsonLucy rlIn, RichardsonLucy rlOut) {
+    FramePath(ReconstructionPlan plan, float[] filter, RichardsonLucy rlIn, RichardsonLucy rlOut, float[][] bandOtf) {
         width = plan.width();
         height = plan.height();
         wp = Spectra.paddedSize(width);
@@ -149,17 +151,24 @@ final class FramePath {
                 sepIm[a][p] = (float) sep.plusIm(p);
             }
         }
-        // The tables of the angles are independent; building them is most of a plan's cost.
-        IntStream.range(0, nA).parallel().forEach(a -> {
+        // The tables of the angles are independent; building them is most of a plan's cost. The
+        // band OTFs do not depend on the output filter: a plan for other filter settings reuses them.
+        this.bandOtf = bandOtf != null ? bandOtf : new float[nA + 1][];
+        IntStream.range(0, nA + 1).parallel().forEach(a -> {
+            if (a == nA) {
+                if (this.bandOtf[nA] == null) this.bandOtf[nA] = zeroOtf(plan);
+                return;
+            }
             AngleParameters ap = params.angle(a);
             double kxBins = ap.kx() * wp, kyBins = ap.ky() * hp;
             int ix = (int) Math.round(kxBins), iy = (int) Math.round(kyBins);
             double dx = kxBins - ix, dy = kyBins - iy;
             rampX[a] = ramp(dx, wp);
             rampY[a] = ramp(dy, hp);
-            plus[a] = plusScatter(plan, filter, ap.modulation() / 2, ix, iy, dx, dy, scale);
+            if (this.bandOtf[a] == null) this.bandOtf[a] = plusOtf(plan, dx, dy);
+            plus[a] = plusScatter(this.bandOtf[a], filter, ap.modulation() / 2, ix, iy, scale);
         });
-        zero = zeroScatter(plan, filter, scale);
+        zero = zeroScatter(this.bandOtf[nA], filter, scale);
         boolean[] used = new boolean[half2];
         for (Scatter sc : plus) { markUsed(sc.direct.dst, used); markUsed(sc.conj.dst, used); }
         markUsed(zero.direct.dst, used);
@@ -204,18 +213,17 @@ final class FramePath {
      * The +1 band of one angle: the ramped band at raw bin f' holds detection frequency f' + delta
      * and belongs at output f' - K (K the whole-bin part of k); its weight is conj(OTF) / (m/2).
      */
-    private Scatter plusScatter(ReconstructionPlan plan, float[] filter, double mu, int ix, int iy, double dx, double dy, double scale) {
+    private Scatter plusScatter(float[] otf, float[] filter, double mu, int ix, int iy, double scale) {
         Builder direct = new Builder(wp), conj = new Builder(wp);
         int[] cols = new int[wp];
         int nc = 0;
         for (int u = 0; u < wp; u++) {
-            double fx = Spectra.frequency(u, wp) + dx / wp;
             int du = Fft2D.binOf(Fft2D.signedIndex(u, wp) - ix, w2);
             int before = direct.n + conj.n;
             direct.column(nc);
             conj.column(nc);
             for (int v = 0; v < hp; v++) {
-                double o = plan.weightedOtf(fx, Spectra.frequency(v, hp) + dy / hp);
+                double o = otf[v * wp + u];
                 if (o == 0) continue;
                 int dv = Fft2D.binOf(Fft2D.signedIndex(v, hp) - iy, h2);
                 float w = (float) (o / mu * scale * symmetricFilter(filter, du, dv));
@@ -235,7 +243,7 @@ final class FramePath {
      * bin whose mirror was placed too gets its value, one on the raw Nyquist lines (whose mirror
      * was not placed) half of it, and so does its mirror.
      */
-    private Scatter zeroScatter(ReconstructionPlan plan, float[] filter, double scale) {
+    private Scatter zeroScatter(float[] otf, float[] filter, double scale) {
         int halfRaw = wp / 2;
         Builder b = new Builder(halfRaw + 1);
         int[] cols = new int[halfRaw + 1];
@@ -244,7 +252,7 @@ final class FramePath {
             int before = b.n;
             b.column(nc);
             for (int gv = -hp / 2; gv <= hp / 2; gv++) {
-                double o = plan.weightedOtf(u / (double) wp, gv / (double) hp);
+                double o = otf[(gv + hp / 2) * (halfRaw + 1) + u];
                 if (o == 0) continue;
                 double placed = (u <= halfRaw - 1 && gv <= hp / 2 - 1 ? 1 : 0) + (gv >= -hp / 2 + 1 ? 1 : 0);
                 int dv = Fft2D.binOf(gv, h2);
@@ -256,6 +264,28 @@ final class FramePath {
         }
         return new Scatter(Arrays.copyOf(cols, nc), b.build(nc), null);
     }
+
+    /** The weighted OTF of one angle's +1 band at each raw bin (v wp + u), ramped: detection frequency f' + delta. */
+    private float[] plusOtf(ReconstructionPlan plan, double dx, double dy) {
+        float[] otf = new float[wp * hp];
+        for (int u = 0; u < wp; u++) {
+            double fx = Spectra.frequency(u, wp) + dx / wp;
+            for (int v = 0; v < hp; v++) otf[v * wp + u] = (float) plan.weightedOtf(fx, Spectra.frequency(v, hp) + dy / hp);
+        }
+        return otf;
+    }
+
+    /** The weighted OTF of the zero-order bands at raw column u &lt;= wp / 2 and signed row gv in [-hp/2, hp/2], at (gv + hp/2) (wp/2 + 1) + u. */
+    private float[] zeroOtf(ReconstructionPlan plan) {
+        int halfRaw = wp / 2;
+        float[] otf = new float[(hp + 1) * (halfRaw + 1)];
+        for (int gv = -hp / 2; gv <= hp / 2; gv++)
+            for (int u = 0; u <= halfRaw; u++) otf[(gv + hp / 2) * (halfRaw + 1) + u] = (float) plan.weightedOtf(u / (double) wp, gv / (double) hp);
+        return otf;
+    }
+
+    /** The band OTFs, for a plan on other filter settings with the same band weights. */
+    float[][] bandOtf() { return bandOtf; }
 
     /** One thread's buffers. */
     private final class Work {

@@ -32,8 +32,10 @@ public final class ReconstructionPlan {
     private final FramePath path;
     /** Kept while memory allows, for {@link #withFilters}: the costliest table of a plan. */
     private final SoftReference<float[]> keptDenominator;
+    /** Kept likewise: the band OTFs on the raw grid, which depend on the same things as the denominator. */
+    private final SoftReference<float[][]> keptBandOtf;
 
-    private ReconstructionPlan(int width, int height, Optics optics, IlluminationParameters params, FilterSettings filters, float[] den) {
+    private ReconstructionPlan(int width, int height, Optics optics, IlluminationParameters params, FilterSettings filters, float[] den, float[][] bandOtf) {
         this.width = width;
         this.height = height;
         this.optics = optics;
@@ -61,7 +63,8 @@ public final class ReconstructionPlan {
                     otf[v * wp + u] = (float) optics.otf(Spectra.frequency(u, wp), Spectra.frequency(v, hp));
             rlIn = new RichardsonLucy(wp, hp, otf);
         }
-        path = new FramePath(this, outputFilter(den), rlIn, rlOut);
+        path = new FramePath(this, outputFilter(den), rlIn, rlOut, bandOtf);
+        keptBandOtf = new SoftReference<>(path.bandOtf());
     }
 
     /** Wiener: A / (den + w^2), scaled to unit transfer at zero frequency; RL out: 1 / den(0). */
@@ -78,13 +81,22 @@ public final class ReconstructionPlan {
         // Unit transfer at zero frequency, den/(den + w^2) = 1 there: the output's intensity units
         // (those of one raw image) then do not depend on the Wiener parameter.
         double unit = (den[0] + w2p) / den[0];
-        for (int v = 0; v < h2; v++) {
-            double gy = Fft2D.signedIndex(v, h2) / (double) hp;
-            for (int u = 0; u < w2; u++) {
-                double gx = Fft2D.signedIndex(u, w2) / (double) wp;
+        // The apodisation depends on |gx| and |gy| only: one quadrant of powers serves all four.
+        int qw = w2 / 2 + 1, qh = h2 / 2 + 1;
+        double[] apo = new double[qw * qh];
+        for (int sv = 0; sv < qh; sv++) {
+            double gy = sv / (double) hp;
+            for (int su = 0; su < qw; su++) {
+                double gx = su / (double) wp;
                 double r = Math.sqrt(gx * gx + gy * gy) / apoRadius;
-                double apo = r >= 1 ? 0 : Math.pow(1 - r, exponent);
-                outputFilter[v * w2 + u] = (float) (unit * apo / (den[v * w2 + u] + w2p));
+                apo[sv * qw + su] = r >= 1 ? 0 : Math.pow(1 - r, exponent);
+            }
+        }
+        for (int v = 0; v < h2; v++) {
+            int qv = Math.abs(Fft2D.signedIndex(v, h2)) * qw;
+            for (int u = 0; u < w2; u++) {
+                double a = apo[qv + Math.abs(Fft2D.signedIndex(u, w2))];
+                outputFilter[v * w2 + u] = a == 0 ? 0f : (float) (unit * a / (den[v * w2 + u] + w2p));
             }
         }
         return outputFilter;
@@ -161,7 +173,7 @@ public final class ReconstructionPlan {
     public static ReconstructionPlan create(int width, int height, Optics optics, IlluminationParameters params, FilterSettings filters) {
         if (width < 64 || height < 64)
             throw new IllegalArgumentException("field is " + width + "x" + height + " px; SIM needs at least 64x64 px");
-        return new ReconstructionPlan(width, height, optics, params, filters, null);
+        return new ReconstructionPlan(width, height, optics, params, filters, null, null);
     }
 
     /**
@@ -176,7 +188,9 @@ public final class ReconstructionPlan {
                 && (!f.attenuation() || f.attStrength() == filters.attStrength() && f.attFwhm() == filters.attFwhm())
                 && f.scheme().rlIn() == filters.scheme().rlIn()
                 && (!f.scheme().rlIn() || f.rlSteps() == filters.rlSteps() && f.scheme().rlOut() == filters.scheme().rlOut());
-        return new ReconstructionPlan(width, height, optics, params, f, sameWeights ? keptDenominator.get() : null);
+        float[] den = sameWeights ? keptDenominator.get() : null;
+        float[][] bandOtf = den != null ? keptBandOtf.get() : null;
+        return new ReconstructionPlan(width, height, optics, params, f, den, bandOtf);
     }
 
     /** The output filter on the 2x grid (FFT order), for tests. */
