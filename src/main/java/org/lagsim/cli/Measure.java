@@ -53,6 +53,22 @@ final class Measure {
     }
 
     /**
+     * Process CPU times in ms of the timed runs after the warm-up runs (all of this process's
+     * threads, the garbage collector's and the compiler's included): on a loaded machine a
+     * measure that wall times cannot give.
+     */
+    static Times cpuTime(int warmup, int reps, Runnable r) {
+        for (int i = 0; i < warmup; i++) r.run();
+        double[] t = new double[reps];
+        for (int i = 0; i < reps; i++) {
+            long c0 = processCpuNanos();
+            r.run();
+            t[i] = (processCpuNanos() - c0) / 1e6;
+        }
+        return new Times(t);
+    }
+
+    /**
      * The unit of every ratio: one complex 1024 x 1024 JTransforms FloatFFT_2D forward transform on
      * one thread, the basic cost of a 2x-sampled reconstruction, timed in the same run so that the
      * machine's speed and load cancel out of the ratios.

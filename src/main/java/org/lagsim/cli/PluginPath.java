@@ -63,6 +63,8 @@ final class PluginPath {
         int[] test = {0};
         Measure.Times tc = Measure.time(warmup, reps, () -> ParameterTest.run(one, tests[test[0]++ % 2], 1, 1, 1, roi));
         out.println(b.line("Parameter chooser: Test! again, 256 px region", size, tc));
+        out.println(b.line("Parameter chooser: the same, process CPU time", size,
+                Measure.cpuTime(0, reps, () -> ParameterTest.run(one, tests[test[0]++ % 2], 1, 1, 1, roi))));
         b.target("Parameter chooser Test! after the first, 256 px region (ms)", tc.median(), 30, "ms");
     }
 

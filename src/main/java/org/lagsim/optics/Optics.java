@@ -29,13 +29,27 @@ public final class Optics {
         this.emissionNm = emissionNm;
         this.pixelNm = pixelNm;
         this.otfDamping = otfDamping;
-        this.radialTable = new double[TABLE + 2];
-        for (int i = 0; i <= TABLE + 1; i++) radialTable[i] = radialOtfExact(Math.min(1, i / (double) TABLE));
+        this.radialTable = radialTable(otfDamping);
     }
 
     /** Samples of the radial OTF on [0, 1]: reconstruction plans and the estimator evaluate it millions of times. */
     private static final int TABLE = 16384;
     private final double[] radialTable;
+    /**
+     * The tables made so far, by damping (the only thing they depend on): the Fiji commands make
+     * new Optics for every run and every Parameter chooser test, and a table costs 16385 arc cosines.
+     */
+    private static final java.util.concurrent.ConcurrentHashMap<Double, double[]> TABLES = new java.util.concurrent.ConcurrentHashMap<>();
+
+    private static double[] radialTable(double damping) {
+        double[] t = TABLES.get(damping);
+        if (t != null) return t;
+        t = new double[TABLE + 2];
+        for (int i = 0; i <= TABLE + 1; i++) t[i] = radialOtfExact(Math.min(1, i / (double) TABLE), damping);
+        // A handful of dampings in a session; never more than a few tables.
+        if (TABLES.size() < 16) TABLES.putIfAbsent(damping, t);
+        return t;
+    }
 
     public Optics(double na, double emissionNm, double pixelNm) {
         this(na, emissionNm, pixelNm, 0);
@@ -75,10 +89,10 @@ public final class Optics {
         return radialTable[i] + f * (radialTable[i + 1] - radialTable[i]);
     }
 
-    private double radialOtfExact(double r) {
+    private static double radialOtfExact(double r, double damping) {
         if (r >= 1) return 0;
         double v = (2 / Math.PI) * (Math.acos(r) - r * Math.sqrt(1 - r * r));
-        return otfDamping == 0 ? v : v * Math.exp(-otfDamping * r);
+        return damping == 0 ? v : v * Math.exp(-damping * r);
     }
 
     /**

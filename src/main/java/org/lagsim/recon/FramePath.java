@@ -47,8 +47,6 @@ final class FramePath {
     private final int rawColumnFloats, fineColumnFloats;
     private final RichardsonLucy rlIn, rlOut;
     private final int rlSteps;
-    /** Per angle the weighted OTF at each ramped raw bin (v wp + u), last the zero bands' (see {@link #zeroOtf}). */
-    private final float[][] bandOtf;
     private final ConcurrentLinkedQueue<Work> idle = new ConcurrentLinkedQueue<>();
 
     /**
@@ -112,6 +110,9 @@ final class FramePath {
 
     /**
      * @param filter the plan's output filter on the 2x grid (FFT order); only read here
+     * @param bandOtf per angle the weighted OTF at each ramped raw bin (v wp + u), last the zero
+     *     bands' (see {@link #zeroOtf}); entries that are null are computed and filled in, so
+     *     that a plan on other filter settings with the same band weights can reuse them
      */
     FramePath(ReconstructionPlan plan, float[] filter, RichardsonLucy rlIn, RichardsonLucy rlOut, float[][] bandOtf) {
         width = plan.width();
@@ -153,10 +154,9 @@ final class FramePath {
         }
         // The tables of the angles are independent; building them is most of a plan's cost. The
         // band OTFs do not depend on the output filter: a plan for other filter settings reuses them.
-        this.bandOtf = bandOtf != null ? bandOtf : new float[nA + 1][];
         IntStream.range(0, nA + 1).parallel().forEach(a -> {
             if (a == nA) {
-                if (this.bandOtf[nA] == null) this.bandOtf[nA] = zeroOtf(plan);
+                if (bandOtf[nA] == null) bandOtf[nA] = zeroOtf(plan);
                 return;
             }
             AngleParameters ap = params.angle(a);
@@ -165,10 +165,10 @@ final class FramePath {
             double dx = kxBins - ix, dy = kyBins - iy;
             rampX[a] = ramp(dx, wp);
             rampY[a] = ramp(dy, hp);
-            if (this.bandOtf[a] == null) this.bandOtf[a] = plusOtf(plan, dx, dy);
-            plus[a] = plusScatter(this.bandOtf[a], filter, ap.modulation() / 2, ix, iy, scale);
+            if (bandOtf[a] == null) bandOtf[a] = plusOtf(plan, dx, dy);
+            plus[a] = plusScatter(bandOtf[a], filter, ap.modulation() / 2, ix, iy, scale);
         });
-        zero = zeroScatter(this.bandOtf[nA], filter, scale);
+        zero = zeroScatter(bandOtf[nA], filter, scale);
         boolean[] used = new boolean[half2];
         for (Scatter sc : plus) { markUsed(sc.direct.dst, used); markUsed(sc.conj.dst, used); }
         markUsed(zero.direct.dst, used);
@@ -283,9 +283,6 @@ final class FramePath {
             for (int u = 0; u <= halfRaw; u++) otf[(gv + hp / 2) * (halfRaw + 1) + u] = (float) plan.weightedOtf(u / (double) wp, gv / (double) hp);
         return otf;
     }
-
-    /** The band OTFs, for a plan on other filter settings with the same band weights. */
-    float[][] bandOtf() { return bandOtf; }
 
     /** One thread's buffers. */
     private final class Work {

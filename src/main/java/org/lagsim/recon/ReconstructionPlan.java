@@ -63,8 +63,9 @@ public final class ReconstructionPlan {
                     otf[v * wp + u] = (float) optics.otf(Spectra.frequency(u, wp), Spectra.frequency(v, hp));
             rlIn = new RichardsonLucy(wp, hp, otf);
         }
+        if (bandOtf == null) bandOtf = new float[params.nAngles() + 1][];
         path = new FramePath(this, outputFilter(den), rlIn, rlOut, bandOtf);
-        keptBandOtf = new SoftReference<>(path.bandOtf());
+        keptBandOtf = new SoftReference<>(bandOtf);
     }
 
     /** Wiener: A / (den + w^2), scaled to unit transfer at zero frequency; RL out: 1 / den(0). */
