@@ -40,6 +40,13 @@ public final class StackReconstruction {
     public interface FrameSource {
         SimFrame frame(int c, int z, int t);
 
+        /**
+         * As {@link #frame(int, int, int)}, into the planes of a frame of this source whose work is
+         * done (null when there is none), so that a long series need not allocate new planes per
+         * frame; by default a new frame. Only frames that own their planes can be reused this way.
+         */
+        default SimFrame frame(int c, int z, int t, SimFrame reuse) { return frame(c, z, t); }
+
         /** The camera's maximum value (for saturation warnings), NaN when unknown (float data). */
         default double saturation() { return Double.NaN; }
     }
@@ -158,7 +165,12 @@ public final class StackReconstruction {
 
     /** Reads frame (c, z, t) and checks its data, naming it in any error; warnings go to the collector when given. */
     public static SimFrame checkedFrame(RawLayout layout, FrameSource source, int c, int z, int t, DataWarnings warnings) {
-        SimFrame f = source.frame(c, z, t);
+        return checkedFrame(layout, source, c, z, t, warnings, null);
+    }
+
+    /** As above, into the planes of a frame whose work is done (see {@link FrameSource#frame(int, int, int, SimFrame)}). */
+    static SimFrame checkedFrame(RawLayout layout, FrameSource source, int c, int z, int t, DataWarnings warnings, SimFrame reuse) {
+        SimFrame f = source.frame(c, z, t, reuse);
         int[] stackPlanes = new int[layout.planesPerFrame()];
         for (int k = 0; k < stackPlanes.length; k++) stackPlanes[k] = layout.stackIndex(c, z, t, k / layout.nPhases(), k % layout.nPhases());
         List<FrameCheck.Warning> w = FrameCheck.check(f, new FrameCheck.Position(c, z, t, stackPlanes), source.saturation());
@@ -206,8 +218,13 @@ public final class StackReconstruction {
         int total = layout.simFrameCount();
         DataWarnings warnings = new DataWarnings(listener, "LAG SIM: ");
         IntFunction<String> where = i -> String.format(Locale.ROOT, "channel %d, slice %d, frame %d", i % nC + 1, (i / nC) % nZ + 1, i / (nC * nZ) + 1);
-        FramePipeline.run(total, req.threads(),
-                i -> checkedFrame(layout, source, i % nC, (i / nC) % nZ, i / (nC * nZ), warnings),
+        FramePipeline.run(total, req.threads(), new FramePipeline.Reader() {
+                    @Override public SimFrame read(int i) { return read(i, null); }
+
+                    @Override public SimFrame read(int i, SimFrame done) {
+                        return checkedFrame(layout, source, i % nC, (i / nC) % nZ, i / (nC * nZ), warnings, done);
+                    }
+                },
                 (i, f) -> plans.get(i % nC).reconstruct(f, estimates.get(i % nC).background),
                 (i, image) -> sink.accept(i % nC, (i / nC) % nZ, i / (nC * nZ), image),
                 where, ProgressTracker.of(listener, total), cancel);

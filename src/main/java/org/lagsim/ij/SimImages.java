@@ -74,14 +74,14 @@ public final class SimImages implements StackReconstruction.FrameSource {
         if (camera.findsGap()) {
             widefield = new float[imp.getWidth() * imp.getHeight()];
             for (int k = 0; k < layout.planesPerFrame(); k++) {
-                float[] p = plane(imp, layout.stackIndexInFileOrder(0, 0, 0, k), full);
+                float[] p = plane(imp, layout.stackIndexInFileOrder(0, 0, 0, k), full, null);
                 for (int i = 0; i < p.length; i++) widefield[i] += p[i];
             }
         }
         SimImages s = new SimImages(imp, layout, r, null, camera.cut(imp.getWidth(), imp.getHeight(), widefield));
         if (order != RawOrder.DETECT) return s;
         float[][] planes = new float[layout.planesPerFrame()][];
-        for (int k = 0; k < planes.length; k++) planes[k] = plane(imp, layout.stackIndexInFileOrder(0, 0, 0, k), s.reads[0]);
+        for (int k = 0; k < planes.length; k++) planes[k] = plane(imp, layout.stackIndexInFileOrder(0, 0, 0, k), s.reads[0], null);
         RawOrderDetector.Result det = RawOrderDetector.detect(planes, layout.nAngles(), layout.nPhases());
         return new SimImages(imp, layout.withOrder(det.order()), r, det, s.parts);
     }
@@ -104,11 +104,11 @@ public final class SimImages implements StackReconstruction.FrameSource {
     public RawOrderDetector.Result detected() { return detected; }
 
     /** The plane as float, cropped; reads the pixel arrays directly (no per-pixel calls: a 512 px frame is 2.4 million pixels). */
-    private static float[] plane(ImagePlus imp, int stackIndex, Rectangle read) {
+    private static float[] plane(ImagePlus imp, int stackIndex, Rectangle read, float[] reuse) {
         ImageStack st = imp.getStack();
         ImageProcessor ip = st.getProcessor(stackIndex);
         int w = read.width, h = read.height, iw = ip.getWidth();
-        float[] out = new float[w * h];
+        float[] out = reuse != null && reuse.length == w * h ? reuse : new float[w * h];
         Object px = ip.getPixels();
         for (int y = 0; y < h; y++) {
             int s = (read.y + y) * iw + read.x, d = y * w;
@@ -131,11 +131,19 @@ public final class SimImages implements StackReconstruction.FrameSource {
     public double saturation() { return FrameCheck.saturationOf(imp.getBitDepth()); }
 
     @Override
-    public SimFrame frame(int c, int z, int t) {
-        float[][] planes = new float[layout.planesPerFrame()][];
+    public SimFrame frame(int c, int z, int t) { return frame(c, z, t, null); }
+
+    /** The frame's planes are always copies (never the image's own arrays), so a finished frame can take the next one's pixels. */
+    @Override
+    public SimFrame frame(int c, int z, int t, SimFrame reuse) {
+        int n = layout.planesPerFrame();
+        boolean fits = reuse != null && reuse.nPlanes() == n;
+        float[][] planes = new float[n][];
         for (int a = 0; a < layout.nAngles(); a++)
-            for (int p = 0; p < layout.nPhases(); p++)
-                planes[a * layout.nPhases() + p] = plane(imp, layout.stackIndex(c, z, t, a, p), reads[layout.part(c)]);
+            for (int p = 0; p < layout.nPhases(); p++) {
+                int k = a * layout.nPhases() + p;
+                planes[k] = plane(imp, layout.stackIndex(c, z, t, a, p), reads[layout.part(c)], fits ? reuse.plane(k) : null);
+            }
         return SimFrame.of(width(), height(), layout.nAngles(), layout.nPhases(), planes);
     }
 }
