@@ -23,33 +23,36 @@ public class FpbHelperPlugin implements PlugIn {
 
     @Override
     public void run(String arg) {
-        ImagePlus imp = WindowManager.getCurrentImage();
-        if (imp == null) {
-            fail("No image is open: open or create a Z stack, then run " + FpbDialog.TITLE + " again.");
-            return;
-        }
-        try {
-            FpbSettings settings = FpbDialog.ask(imp);
-            if (settings == null) {
+        // Anything else (a missing jar, out of memory in a long 4D export) becomes a message in Commands.guarded.
+        Commands.guarded(FpbDialog.TITLE, () -> {
+            ImagePlus imp = WindowManager.getCurrentImage();
+            if (imp == null) {
+                fail("No image is open: open or create a Z stack, then run " + FpbDialog.TITLE + " again.");
                 return;
             }
-            IJ.log(settings.toString());
-            IjProgress progress = new IjProgress(FpbDialog.TITLE);
-            FpbExporter.Result r = FpbImageExport.export(imp, settings, progress, progress);
-            IJ.showStatus(FpbDialog.TITLE + ": done in " + r.millis() + " ms");
-            for (String note : r.notes()) {
-                IJ.log(note);
+            try {
+                FpbSettings settings = FpbDialog.ask(imp);
+                if (settings == null) {
+                    return;
+                }
+                IJ.log(settings.toString());
+                IjProgress progress = new IjProgress(FpbDialog.TITLE);
+                FpbExporter.Result r = FpbImageExport.export(imp, settings, progress, progress);
+                IJ.showStatus(FpbDialog.TITLE + ": done in " + r.millis() + " ms");
+                for (String note : r.notes()) {
+                    IJ.log(note);
+                }
+                IJ.log(String.format("Wrote %s (%s%s) in %d ms. Open it through a web server, e.g. 'python3 -m http.server' in %s.",
+                    r.indexPage(), r.layout(), r.timePoints() > 1 ? ", " + r.timePoints() + " time points" : "", r.millis(),
+                    r.folder().getParent()));
+            } catch (Cancellation.CancelledException e) {
+                IJ.showProgress(1.0);
+                IJ.log(FpbDialog.TITLE + ": cancelled; nothing was written.");
+                IJ.showStatus(FpbDialog.TITLE + ": cancelled");
+            } catch (IllegalArgumentException | IOException e) {
+                fail(e.getMessage());
             }
-            IJ.log(String.format("Wrote %s (%s%s) in %d ms. Open it through a web server, e.g. 'python3 -m http.server' in %s.",
-                r.indexPage(), r.layout(), r.timePoints() > 1 ? ", " + r.timePoints() + " time points" : "", r.millis(),
-                r.folder().getParent()));
-        } catch (Cancellation.CancelledException e) {
-            IJ.showProgress(1.0);
-            IJ.log(FpbDialog.TITLE + ": cancelled; nothing was written.");
-            IJ.showStatus(FpbDialog.TITLE + ": cancelled");
-        } catch (IllegalArgumentException | IOException e) {
-            fail(e.getMessage());
-        }
+        });
     }
 
     /** Exports {@code imp} with {@code settings}; no dialog, no ImageJ initialisation needed. */
@@ -64,7 +67,7 @@ public class FpbHelperPlugin implements PlugIn {
 
     private static void fail(String message) {
         if (GraphicsEnvironment.isHeadless()) {
-            IJ.log(FpbDialog.TITLE + ": " + message);
+            IJ.log(FpbDialog.TITLE + ": ERROR: " + message);
             // Without a window nobody sees the message in time, so a batch macro must stop here, not carry on.
             Interpreter macro = Interpreter.getInstance();
             if (macro != null) {

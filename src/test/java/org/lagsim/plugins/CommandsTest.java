@@ -39,4 +39,28 @@ class CommandsTest {
         assertTrue(guardedLog(() -> { throw new NoClassDefFoundError("org/lagsim/recon/Gone"); })
                 .contains("LAG SIM is not installed completely"));
     }
+
+    /**
+     * ImageJ swallows what a plugin's run throws, so every menu command must pass its work through
+     * {@link Commands#guarded} (the FPBioimage Helper once caught only its own exceptions: a missing gson jar
+     * or running out of memory in a 4D export said nothing).
+     */
+    @Test
+    void everyMenuCommandRunsItsWorkThroughGuarded() throws java.io.IOException {
+        java.nio.file.Path dir = java.nio.file.Paths.get("src/main/java/org/lagsim/plugins");
+        int commands = 0;
+        try (java.util.stream.Stream<java.nio.file.Path> files = java.nio.file.Files.list(dir)) {
+            for (java.nio.file.Path f : (Iterable<java.nio.file.Path>) files::iterator) {
+                String src = new String(java.nio.file.Files.readAllBytes(f), StandardCharsets.UTF_8);
+                if (!src.contains("implements PlugIn")) continue;
+                commands++;
+                int run = src.indexOf("public void run(String arg)");
+                assertTrue(run >= 0, f + " has no run(String)");
+                int end = src.indexOf("\n    }\n", run);
+                assertTrue(src.substring(run, end).contains("Commands.guarded(") || src.substring(run, end).contains(" guarded("),
+                        f.getFileName() + ": run(String) must pass its work through Commands.guarded");
+            }
+        }
+        assertTrue(commands >= 8, "found " + commands + " menu commands");
+    }
 }
