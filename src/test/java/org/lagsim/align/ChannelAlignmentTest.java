@@ -164,6 +164,8 @@ class ChannelAlignmentTest {
         assertEquals(0.4, o[1], 0.03);
         int w = b.result.width, h = b.result.height;
         float[][] aligned = {b.result.frames[0], ChannelWarp.apply(b.result.frames[1], w, h, t, SIM_PX_NM)};
+        // The Fourier shift itself, not an interpolation that happens to put the centroids in place too.
+        assertArrayEquals(ChannelWarp.shift(b.result.frames[1], w, h, t.txNm() / SIM_PX_NM, t.tyNm() / SIM_PX_NM), aligned[1]);
         double[] r = AlignmentMeasurement.measure(aligned, w, h, SIM_PX_NM, 0, TransformModel.TRANSLATION).get(1).offsetAt(100, 100, SIM_PX_NM);
         assertTrue(Math.hypot(r[0], r[1]) < 0.01, "after the Fourier shift: " + r[0] + ", " + r[1]);
     }
