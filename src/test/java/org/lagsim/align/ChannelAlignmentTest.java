@@ -162,6 +162,12 @@ class ChannelAlignmentTest {
         double[] o = t.offsetAt(100, 100, SIM_PX_NM);
         assertEquals(0.7, o[0], 0.03);
         assertEquals(0.4, o[1], 0.03);
+        // Channel 2 as the reference: channel 1 then carries the inverse offset, and channel 2 the identity.
+        List<ChannelTransform> byTwo = AlignmentMeasurement.measure(b.channels(), b.result.width, b.result.height, SIM_PX_NM, 1, TransformModel.AUTO);
+        double[] inverse = byTwo.get(0).offsetAt(100, 100, SIM_PX_NM);
+        assertEquals(-o[0], inverse[0], 0.01, "reference channel 2");
+        assertEquals(-o[1], inverse[1], 0.01, "reference channel 2");
+        assertEquals(0, Math.hypot(byTwo.get(1).offsetAt(100, 100, SIM_PX_NM)[0], byTwo.get(1).offsetAt(100, 100, SIM_PX_NM)[1]), 0);
         int w = b.result.width, h = b.result.height;
         float[][] aligned = {b.result.frames[0], ChannelWarp.apply(b.result.frames[1], w, h, t, SIM_PX_NM)};
         // The Fourier shift itself, not an interpolation that happens to put the centroids in place too.
