@@ -53,17 +53,19 @@ final class Measure {
     }
 
     /**
-     * Process CPU times in ms of the timed runs after the warm-up runs (all of this process's
+     * Process CPU times in ms per run after the warm-up runs (all of this process's
      * threads, the garbage collector's and the compiler's included): on a loaded machine a
      * measure that wall times cannot give.
      */
     static Times cpuTime(int warmup, int reps, Runnable r) {
         for (int i = 0; i < warmup; i++) r.run();
+        // The operating system counts CPU time in ticks of about 10 ms: each value is the mean of 10 runs.
+        int inner = 10;
         double[] t = new double[reps];
         for (int i = 0; i < reps; i++) {
             long c0 = processCpuNanos();
-            r.run();
-            t[i] = (processCpuNanos() - c0) / 1e6;
+            for (int k = 0; k < inner; k++) r.run();
+            t[i] = (processCpuNanos() - c0) / 1e6 / inner;
         }
         return new Times(t);
     }
