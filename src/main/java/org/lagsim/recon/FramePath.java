@@ -215,10 +215,10 @@ final class FramePath {
             direct.column(nc);
             conj.column(nc);
             for (int v = 0; v < hp; v++) {
-                double o = plan.weightedOtf(fx, Spectra.frequency(v, hp) + dy / hp);
+                double o = plan.weightedOtf(fx, Spectra.frequency(v, hp) + dy / hp, true);
                 if (o == 0) continue;
                 int dv = Fft2D.binOf(Fft2D.signedIndex(v, hp) - iy, h2);
-                float w = (float) (o / mu * scale * symmetricFilter(filter, du, dv));
+                float w = (float) (o / mu * ReconstructionPlan.studyGain * scale * symmetricFilter(filter, du, dv));
                 if (w == 0) continue;
                 if (du <= w2 / 2) direct.add(2 * v, dv * half2 + du, w);
                 if (du == 0 || du >= w2 / 2) conj.add(2 * v, ((h2 - dv) % h2) * half2 + (w2 - du) % w2, w);
@@ -244,7 +244,7 @@ final class FramePath {
             int before = b.n;
             b.column(nc);
             for (int gv = -hp / 2; gv <= hp / 2; gv++) {
-                double o = plan.weightedOtf(u / (double) wp, gv / (double) hp);
+                double o = plan.weightedOtf(u / (double) wp, gv / (double) hp, false);
                 if (o == 0) continue;
                 double placed = (u <= halfRaw - 1 && gv <= hp / 2 - 1 ? 1 : 0) + (gv >= -hp / 2 + 1 ? 1 : 0);
                 int dv = Fft2D.binOf(gv, h2);

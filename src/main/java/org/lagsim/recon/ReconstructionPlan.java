@@ -78,13 +78,17 @@ public final class ReconstructionPlan {
         // Unit transfer at zero frequency, den/(den + w^2) = 1 there: the output's intensity units
         // (those of one raw image) then do not depend on the Wiener parameter.
         double unit = (den[0] + w2p) / den[0];
+        float[] denOff = studyFlat && filters.attenuation() ? denominator(false) : null;
+        if (denOff != null) unit = (denOff[0] + w2p) / denOff[0];
         for (int v = 0; v < h2; v++) {
             double gy = Fft2D.signedIndex(v, h2) / (double) hp;
             for (int u = 0; u < w2; u++) {
                 double gx = Fft2D.signedIndex(u, w2) / (double) wp;
                 double r = Math.sqrt(gx * gx + gy * gy) / apoRadius;
                 double apo = r >= 1 ? 0 : Math.pow(1 - r, exponent);
-                outputFilter[v * w2 + u] = (float) (unit * apo / (den[v * w2 + u] + w2p));
+                int i = v * w2 + u;
+                double wf = denOff == null ? w2p : den[i] > 0 ? w2p * den[i] / denOff[i] : w2p;
+                outputFilter[i] = (float) (unit * apo / (den[i] + wf));
             }
         }
         return outputFilter;
@@ -94,11 +98,20 @@ public final class ReconstructionPlan {
      * OTF used to weight a band at detection frequency (fx, fy) cycles/px: the detection OTF, times
      * the optical-sectioning notch around the band's own origin when OTF attenuation is on.
      */
-    double weightedOtf(double fx, double fy) {
+    double weightedOtf(double fx, double fy, boolean shifted) {
         double o = dataOtf(fx, fy);
         if (o == 0 || !filters.attenuation()) return o;
-        return o * notch(fx, fy);
+        return o * notch(fx, fy, shifted);
     }
+
+    private double w(double fx, double fy, boolean shifted, boolean notched) {
+        return notched ? weightedOtf(fx, fy, shifted) : dataOtf(fx, fy);
+    }
+
+    // STUDY knobs (temporary)
+    static volatile boolean studyFlat = false;
+    static volatile double studyGain = 1;
+    static volatile double studyPower = 1, studyZeroFwhm = 1, studyShiftFwhm = 1, studyShiftStrength = -1;
 
     /**
      * Transfer function of the bands as they enter the Wiener stage: the detection OTF, or after RL
@@ -111,10 +124,11 @@ public final class ReconstructionPlan {
     }
 
     /** Optical-sectioning notch around a band's own origin: 1 - strength exp(-4 ln2 d^2 / FWHM^2), d in 1/um. */
-    private double notch(double fx, double fy) {
+    private double notch(double fx, double fy, boolean shifted) {
         double dUm = optics.toPerUm(Math.sqrt(fx * fx + fy * fy));
-        double fwhm = filters.attFwhm();
-        return 1 - filters.attStrength() * Math.exp(-4 * Math.log(2) * dUm * dUm / (fwhm * fwhm));
+        double fwhm = filters.attFwhm() * (shifted ? studyShiftFwhm : studyZeroFwhm);
+        double a = shifted && studyShiftStrength >= 0 ? studyShiftStrength : filters.attStrength();
+        return 1 - a * Math.exp(-Math.log(2) * Math.pow(4 * dUm * dUm / (fwhm * fwhm), studyPower));
     }
 
     /**
@@ -123,18 +137,20 @@ public final class ReconstructionPlan {
      * enters once, as a weight) while the unmodulated out-of-focus light, present only in the zero
      * order near its origin, is weighted down.
      */
-    float[] denominator() {
+    float[] denominator() { return denominator(filters.attenuation()); }
+
+    float[] denominator(boolean notched) {
         float[] den = new float[w2 * h2];
         int nA = params.nAngles();
         for (int v = 0; v < h2; v++) {
             double gy = Fft2D.signedIndex(v, h2) / (double) hp;
             for (int u = 0; u < w2; u++) {
                 double gx = Fft2D.signedIndex(u, w2) / (double) wp;
-                double s = nA * weightedOtf(gx, gy) * dataOtf(gx, gy);
+                double s = nA * w(gx, gy, false, notched) * dataOtf(gx, gy);
                 for (int a = 0; a < nA; a++) {
                     AngleParameters ap = params.angle(a);
                     double px = gx + ap.kx(), py = gy + ap.ky(), mx = gx - ap.kx(), my = gy - ap.ky();
-                    s += weightedOtf(px, py) * dataOtf(px, py) + weightedOtf(mx, my) * dataOtf(mx, my);
+                    s += w(px, py, true, notched) * dataOtf(px, py) + w(mx, my, true, notched) * dataOtf(mx, my);
                 }
                 den[v * w2 + u] = (float) s;
             }
