@@ -22,9 +22,11 @@ public final class SimulatedStack {
     private final float[] outOfFocus2x;
     private final float[] outOfFocusRaw;
     private final float[] inFocusWidefieldRaw;
+    private final float[][] outOfFocusPlanes;
 
     SimulatedStack(SimulationSettings settings, float[][] raw, IlluminationParameters params, List<float[]> truths,
-                   float[] outOfFocus2x, float[] outOfFocusRaw, float[] inFocusWidefieldRaw) {
+                   float[] outOfFocus2x, float[] outOfFocusRaw, float[] inFocusWidefieldRaw, float[][] outOfFocusPlanes) {
+        this.outOfFocusPlanes = outOfFocusPlanes;
         this.settings = settings;
         this.raw = raw;
         this.params = params;
@@ -71,8 +73,48 @@ public final class SimulatedStack {
     /** The defocused out-of-focus layer on the 2x grid, photons per raw pixel area (zeros when disabled). */
     public float[] outOfFocus2x() { return outOfFocus2x.clone(); }
 
-    /** What the out-of-focus layer adds to every raw plane (photons, noise-free, unmodulated). */
+    /**
+     * What the out-of-focus light adds to a raw plane on average (photons, noise-free): the far-defocus
+     * layer plus every defocused layer under uniform illumination (their mean over the phases).
+     */
     public float[] outOfFocusRaw() { return outOfFocusRaw.clone(); }
+
+    /**
+     * What the out-of-focus light adds to plane p of a frame (0..planesPerFrame-1, photons, noise-free,
+     * before angle brightness and bleaching): the far-defocus layer plus the defocused layers' own
+     * attenuated fringes.
+     */
+    public float[] outOfFocusPlane(int p) {
+        if (p < 0 || p >= planesPerFrame()) throw new IllegalArgumentException("plane " + p + " is outside 0.." + (planesPerFrame() - 1));
+        return outOfFocusPlanes[p].clone();
+    }
+
+    /**
+     * The simulated out-of-focus fraction: the share of the detected light that the pattern does not
+     * modulate as it modulates in-focus light, (sum over layers of s_L (1 - rho_L)) / (1 + sum of s_L), where
+     * s_L is a layer's strength (its light as a multiple of the in-focus light, the far-defocus layer
+     * included) and rho_L = H_z(|k|) / H_0(|k|) is its fringe contrast relative to in-focus light (the
+     * defocused OTF over the in-focus OTF at the pattern frequency, mean over the angles; 0 for the
+     * far-defocus layer and whenever the pattern is beyond the cutoff).
+     */
+    public double outOfFocusFraction() {
+        SimulationSettings s = settings;
+        double total = s.totalOutOfFocusStrength();
+        if (total == 0) return 0;
+        double unmodulated = s.outOfFocusFraction();
+        double cutoff = s.optics().cutoffCyclesPerPx();
+        for (int i = 0; i < s.layerCount(); i++) {
+            DefocusOtf d = new DefocusOtf(s.na(), s.immersionIndex(), s.emissionNm(), 1000 * s.layerDefocusUm(i));
+            double rho = 0;
+            for (int a = 0; a < params.nAngles(); a++) {
+                double r = params.angle(a).kMagnitude() / cutoff;
+                double h0 = r >= 1 ? 0 : 2 / Math.PI * (Math.acos(r) - r * Math.sqrt(1 - r * r));
+                rho += h0 > 1e-3 ? d.at(r) / h0 / params.nAngles() : 0;
+            }
+            unmodulated += s.layerStrength(i) * (1 - rho);
+        }
+        return unmodulated / (1 + total);
+    }
 
     /**
      * Noise-free raw-grid image of frame 0's in-focus object under uniform illumination (photons):

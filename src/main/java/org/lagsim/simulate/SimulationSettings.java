@@ -52,6 +52,9 @@ public final class SimulationSettings {
     private final double gain;
     private final double outOfFocusFraction;
     private final double outOfFocusBlurNm;
+    private final double[] layerStrength;
+    private final double[] layerDefocusUm;
+    private final double immersionIndex;
     private final Sample sample;
     private final double beadDensity;
     private final double filamentDensity;
@@ -87,6 +90,9 @@ public final class SimulationSettings {
         gain = b.gain;
         outOfFocusFraction = b.outOfFocusFraction;
         outOfFocusBlurNm = b.outOfFocusBlurNm;
+        layerStrength = b.layerStrength.clone();
+        layerDefocusUm = b.layerDefocusUm.clone();
+        immersionIndex = Double.isNaN(b.immersionIndex) ? defaultImmersionIndex(b.na) : b.immersionIndex;
         sample = b.sample;
         beadDensity = b.beadDensity;
         filamentDensity = b.filamentDensity;
@@ -132,6 +138,16 @@ public final class SimulationSettings {
         check(gain > 0 && gain <= 100, "gain " + gain + " ADU/e- is outside (0, 100]");
         check(outOfFocusFraction >= 0 && outOfFocusFraction <= 100, "out-of-focus fraction " + outOfFocusFraction + " is outside 0..100");
         check(outOfFocusBlurNm > 0 && outOfFocusBlurNm <= 20000, "out-of-focus blur " + outOfFocusBlurNm + " nm is outside (0, 20000]");
+        check(immersionIndex >= 1 && immersionIndex <= 2 && immersionIndex > na,
+                String.format(Locale.ROOT, "immersion index %.3f must be in 1..2 and above the NA %.3f", immersionIndex, na));
+        check(layerStrength.length <= 8, "at most 8 defocused layers, got " + layerStrength.length);
+        double maxUm = DefocusOtf.maxDefocusNm(na, immersionIndex, emissionNm) / 1000;
+        for (int i = 0; i < layerStrength.length; i++) {
+            check(layerStrength[i] >= 0 && layerStrength[i] <= 100, "layer strength " + layerStrength[i] + " is outside 0..100 (x the in-focus light)");
+            check(Math.abs(layerDefocusUm[i]) <= maxUm, String.format(Locale.ROOT,
+                    "layer defocus %.2f um is beyond %.1f um, the deepest these optics are computed for: use the far-defocus layer (out-of-focus) for deeper haze",
+                    layerDefocusUm[i], maxUm));
+        }
         check(sample != null, "choose a sample type");
         check(beadDensity >= 0 && filamentDensity >= 0, "densities must not be negative");
         check(frames >= 1 && frames <= 10000, "frames " + frames + " is outside 1..10000");
@@ -158,6 +174,14 @@ public final class SimulationSettings {
         double[][] c = new double[a.length][];
         for (int i = 0; i < a.length; i++) c[i] = a[i].clone();
         return c;
+    }
+
+    private String layersText() {
+        if (layerStrength.length == 0) return "";
+        StringBuilder t = new StringBuilder(", defocused layers=");
+        for (int i = 0; i < layerStrength.length; i++)
+            t.append(i == 0 ? "" : "; ").append(String.format(Locale.ROOT, "%.2f x at %.2f um", layerStrength[i], layerDefocusUm[i]));
+        return t.append(String.format(Locale.ROOT, " (immersion %.3f)", immersionIndex)).toString();
     }
 
     public static Builder builder() { return new Builder(); }
@@ -199,6 +223,9 @@ public final class SimulationSettings {
         b.gain = gain;
         b.outOfFocusFraction = outOfFocusFraction;
         b.outOfFocusBlurNm = outOfFocusBlurNm;
+        b.layerStrength = layerStrength.clone();
+        b.layerDefocusUm = layerDefocusUm.clone();
+        b.immersionIndex = immersionIndex;
         b.sample = sample;
         b.beadDensity = beadDensity;
         b.filamentDensity = filamentDensity;
@@ -242,6 +269,23 @@ public final class SimulationSettings {
     public double gain() { return gain; }
     public double outOfFocusFraction() { return outOfFocusFraction; }
     public double outOfFocusBlurNm() { return outOfFocusBlurNm; }
+    /** Number of defocused layers (each imaged with the defocused OTF under the same pattern). */
+    public int layerCount() { return layerStrength.length; }
+    /** Light of defocused layer i as a multiple of the in-focus light (the same total under uniform illumination). */
+    public double layerStrength(int i) { return layerStrength[i]; }
+    /** Distance of defocused layer i from the focal plane, um. */
+    public double layerDefocusUm(int i) { return layerDefocusUm[i]; }
+    /** Refractive index of the immersion medium (defocus phase of the layers). */
+    public double immersionIndex() { return immersionIndex; }
+    /** Total light of the defocused layers and the far-defocus layer, as a multiple of the in-focus light. */
+    public double totalOutOfFocusStrength() {
+        double t = outOfFocusFraction;
+        for (double v : layerStrength) t += v;
+        return t;
+    }
+
+    /** Water (1.333) for an NA up to 1.33, oil (1.518) above. */
+    static double defaultImmersionIndex(double na) { return na <= 1.33 ? 1.333 : 1.518; }
     public Sample sample() { return sample; }
     public double beadDensity() { return beadDensity; }
     public double filamentDensity() { return filamentDensity; }
@@ -274,12 +318,12 @@ public final class SimulationSettings {
         return String.format(Locale.ROOT,
                 "SimulationSettings[%dx%d px, NA=%.3f, emission=%.1f nm, pixel=%.2f nm, |k|=%.4f cycles/px (%.3f x cutoff, period %.1f nm), "
                         + "directions=%s deg +-%.1f, phases=%s, phase step error=%.3f rad, modulation=[%s], peak=%.0f photons, read noise=%.2f e-, "
-                        + "offset=%.1f ADU, gain=%.3f ADU/e-, out-of-focus=%.2f x (blur %.0f nm), sample=%s (beads %.3f/um2, filaments %.3f/um2), "
+                        + "offset=%.1f ADU, gain=%.3f ADU/e-, out-of-focus=%.2f x (blur %.0f nm)%s, sample=%s (beads %.3f/um2, filaments %.3f/um2), "
                         + "frames=%d, drift=%.1f nm/frame, bleaching=%.4f/frame, per plane: bleaching=%.4f, drift=%.1f nm, "
                         + "angle brightness=%s, |k| factors=%s, %s, fixed pattern=%.1f ADU per pixel, %.1f ADU per column, seed=%d%s]",
                 width, height, na, emissionNm, pixelNm, kCyclesPerPx, kCyclesPerPx / o.cutoffCyclesPerPx(), pixelNm / kCyclesPerPx,
                 Arrays.toString(directionsDeg), directionJitterDeg, phases == null ? "equidistant, random offset" : Arrays.deepToString(phases),
-                phaseStepErrorRad, m, peakPhotons, readNoise, offset, gain, outOfFocusFraction, outOfFocusBlurNm,
+                phaseStepErrorRad, m, peakPhotons, readNoise, offset, gain, outOfFocusFraction, outOfFocusBlurNm, layersText(),
                 sample.name().toLowerCase(Locale.ROOT), beadDensity, filamentDensity, frames, driftNmPerFrame, bleachPerFrame, bleachPerPlane, driftNmPerPlane,
                 Arrays.toString(angleBrightness), Arrays.toString(kFactors), patterned ? "patterned" : "NO PATTERN (widefield planes)",
                 fixedPatternAdu, columnPatternAdu, seed,
@@ -312,6 +356,9 @@ public final class SimulationSettings {
         private double gain = 1;
         private double outOfFocusFraction = 0;
         private double outOfFocusBlurNm = 800;
+        private double[] layerStrength = {};
+        private double[] layerDefocusUm = {};
+        private double immersionIndex = Double.NaN;
         private Sample sample = Sample.MIXED;
         private double beadDensity = 0.3;
         private double filamentDensity = 0.08;
@@ -359,6 +406,22 @@ public final class SimulationSettings {
         /** Out-of-focus light as a multiple of the in-focus light, and the defocus blur (Gaussian sigma). */
         public Builder outOfFocus(double fraction, double blurNm) { outOfFocusFraction = fraction; outOfFocusBlurNm = blurNm; return this; }
         public Builder outOfFocus(double fraction) { outOfFocusFraction = fraction; return this; }
+        /**
+         * Adds a defocused layer: a second random object at defocusUm from focus, as bright as strength
+         * x the in-focus object, illuminated by the same 2-beam pattern and imaged with the defocused
+         * OTF ({@link DefocusOtf}), so its fringes are present but attenuated. Layers with strength 0 are
+         * not added.
+         */
+        public Builder defocusedLayer(double strength, double defocusUm) {
+            if (strength == 0) return this;
+            layerStrength = Arrays.copyOf(layerStrength, layerStrength.length + 1);
+            layerDefocusUm = Arrays.copyOf(layerDefocusUm, layerDefocusUm.length + 1);
+            layerStrength[layerStrength.length - 1] = strength;
+            layerDefocusUm[layerDefocusUm.length - 1] = defocusUm;
+            return this;
+        }
+        /** Refractive index of the immersion medium; default water (1.333) up to NA 1.33, oil (1.518) above. */
+        public Builder immersionIndex(double n) { immersionIndex = n; return this; }
         public Builder sample(Sample s) { sample = s; return this; }
         /** Beads and filaments per square micrometre. */
         public Builder densities(double beadsPerUm2, double filamentsPerUm2) { beadDensity = beadsPerUm2; filamentDensity = filamentsPerUm2; return this; }

@@ -39,6 +39,13 @@ public final class Simulator {
         double[] oofRaw = new double[w * h];
         float[] oof2x = new float[4 * w * h];
         if (oofScene != null) former.outOfFocus(oofScene, oofRaw, oof2x);
+        // Defocused layers draw their objects from generators of their own, so a seed's stack without layers is unchanged.
+        Layer[] layers = new Layer[s.layerCount()];
+        for (int i = 0; i < layers.length; i++) {
+            Scene layerScene = Scene.random(s, new Random(s.seed() * 0x9E3779B97F4A7C15L + 0x632BE59BD9B4E019L * (i + 1)), 0.5 * Math.max(w, h));
+            layers[i] = former.defocusedLayer(layerScene, new DefocusOtf(s.na(), s.immersionIndex(), s.emissionNm(), 1000 * s.layerDefocusUm(i)), s.layerStrength(i));
+        }
+        double[][] haze = null;
 
         float[] fixedPattern = fixedPattern(s);
         float[][] raw = new float[nPlanes * s.frames()][];
@@ -56,6 +63,7 @@ public final class Simulator {
                     // Photon scale from frame 0, so bleaching shows as fewer photons later on.
                     scale = s.peakPhotons() / formed.maxInFocus;
                     if (oofScene != null) scaleOutOfFocus(formed.widefield, oofRaw, oof2x, s.outOfFocusFraction());
+                    haze = haze(formed.widefield, oofRaw, oof2x, layers, nPlanes);
                     wfRaw = new float[w * h];
                     for (int i = 0; i < wfRaw.length; i++) wfRaw[i] = (float) (scale * formed.widefield[i]);
                 }
@@ -70,13 +78,18 @@ public final class Simulator {
                 }
                 // Angle brightness and per-exposure bleaching scale the light of this exposure, haze included.
                 double light = s.angleBrightness(p / 3) * Math.pow(1 - s.bleachPerPlane(), g);
-                raw[g] = camera(plane, oofRaw, fixedPattern, scale * light, s, rnd);
+                raw[g] = camera(plane, haze[p], fixedPattern, scale * light, s, rnd);
             }
         }
         float[] oofRawPhotons = new float[w * h];
         for (int i = 0; i < oofRawPhotons.length; i++) oofRawPhotons[i] = (float) (scale * oofRaw[i]);
         for (int i = 0; i < oof2x.length; i++) oof2x[i] = (float) (scale * oof2x[i]);
-        return new SimulatedStack(s, raw, params, truths, oof2x, oofRawPhotons, wfRaw);
+        float[][] hazePhotons = new float[nPlanes][];
+        for (int p = 0; p < nPlanes; p++) {
+            hazePhotons[p] = new float[w * h];
+            for (int i = 0; i < w * h; i++) hazePhotons[p][i] = (float) (scale * haze[p][i]);
+        }
+        return new SimulatedStack(s, raw, params, truths, oof2x, oofRawPhotons, wfRaw, hazePhotons);
     }
 
     /** True k-vectors, phases and modulations: nominal directions plus a random offset, random phase offsets. */
@@ -99,6 +112,37 @@ public final class Simulator {
             angles.add(new AngleParameters(k * Math.cos(th), k * Math.sin(th), ph, s.modulation(a)));
         }
         return new IlluminationParameters(angles);
+    }
+
+    /**
+     * What the out-of-focus light adds to each plane of a frame: the far-defocus layer (the same in
+     * every plane) plus every defocused layer's own modulated planes, each layer scaled so that its
+     * light under uniform illumination is its strength times the in-focus light. Adds the layers'
+     * uniform-illumination images to oofRaw and their defocused images to oof2x.
+     */
+    private static double[][] haze(double[] inFocusWf, double[] oofRaw, float[] oof2x, Layer[] layers, int nPlanes) {
+        double[][] planes = new double[nPlanes][];
+        if (layers.length == 0) {
+            java.util.Arrays.fill(planes, oofRaw);
+            return planes;
+        }
+        double sIn = 0;
+        for (double v : inFocusWf) sIn += v;
+        double[] far = oofRaw.clone();
+        for (int p = 0; p < nPlanes; p++) planes[p] = far.clone();
+        for (Layer l : layers) {
+            double sL = 0;
+            for (double v : l.widefield) sL += v;
+            if (!(sL > 0)) continue;
+            double f = l.strength * sIn / sL;
+            for (int p = 0; p < nPlanes; p++) {
+                double[] lp = l.planes[p], out = planes[p];
+                for (int i = 0; i < out.length; i++) out[i] += f * lp[i];
+            }
+            for (int i = 0; i < oofRaw.length; i++) oofRaw[i] += f * l.widefield[i];
+            for (int i = 0; i < oof2x.length; i++) oof2x[i] += (float) (f * l.image2x[i]);
+        }
+        return planes;
     }
 
     private static void scaleOutOfFocus(double[] inFocusWf, double[] oofRaw, float[] oof2x, double fraction) {
@@ -161,6 +205,21 @@ public final class Simulator {
             this.planes = planes;
             this.widefield = widefield;
             this.maxInFocus = maxInFocus;
+        }
+    }
+
+    /** One defocused layer before scaling: its planes, its uniform-illumination image, its image on the 2x grid. */
+    private static final class Layer {
+        final double strength;
+        final double[][] planes;
+        final double[] widefield;
+        final float[] image2x;
+
+        Layer(double strength, double[][] planes, double[] widefield, float[] image2x) {
+            this.strength = strength;
+            this.planes = planes;
+            this.widefield = widefield;
+            this.image2x = image2x;
         }
     }
 
@@ -251,18 +310,32 @@ public final class Simulator {
          * with the OTF and averages s x s fine samples per camera pixel; returns real and imaginary parts.
          */
         double[][] blurAndBin(float[] fine, double kx, double ky) {
+            float[] c = modulate(fine, fw, fh, kx, ky);
+            boolean modulated = kx != 0 || ky != 0;
+            Fft2D fft = Fft2D.of(pw, ph);
+            fft.forward(c);
+            for (int i = 0; i < otf.length; i++) {
+                c[2 * i] *= otf[i];
+                c[2 * i + 1] *= otf[i];
+            }
+            fft.inverse(c);
+            return new double[][] {bin(c, 0), modulated ? bin(c, 1) : null};
+        }
+
+        /** fine(x) e^{2 pi i k.x} on the padded complex grid, fine being nx x ny samples from the grid's origin. */
+        float[] modulate(float[] fine, int nx, int ny, double kx, double ky) {
             float[] c = new float[2 * pw * ph];
             boolean modulated = kx != 0 || ky != 0;
-            double[] cosX = new double[fw], sinX = new double[fw];
-            for (int j = 0; j < fw; j++) {
+            double[] cosX = new double[nx], sinX = new double[nx];
+            for (int j = 0; j < nx; j++) {
                 double a = 2 * Math.PI * kx * fineCoord(j);
                 cosX[j] = Math.cos(a);
                 sinX[j] = Math.sin(a);
             }
-            for (int i = 0; i < fh; i++) {
+            for (int i = 0; i < ny; i++) {
                 double b = 2 * Math.PI * ky * fineCoord(i), cb = Math.cos(b), sb = Math.sin(b);
-                for (int j = 0; j < fw; j++) {
-                    float v = fine[i * fw + j];
+                for (int j = 0; j < nx; j++) {
+                    float v = fine[i * nx + j];
                     int q = 2 * (i * pw + j);
                     if (modulated) {
                         c[q] = (float) (v * (cosX[j] * cb - sinX[j] * sb));
@@ -272,14 +345,68 @@ public final class Simulator {
                     }
                 }
             }
-            Fft2D fft = Fft2D.of(pw, ph);
-            fft.forward(c);
-            for (int i = 0; i < otf.length; i++) {
-                c[2 * i] *= otf[i];
-                c[2 * i + 1] *= otf[i];
+            return c;
+        }
+
+        /**
+         * A defocused layer: its object rendered over the whole padded grid (light from beyond the
+         * field blurs in; the FFT's wrap-around brings it from the opposite side, like a layer that
+         * goes on), multiplied by the same illumination as the focal plane, blurred with the defocused
+         * OTF and binned: by linearity one unmodulated and one complex-modulated image per angle give
+         * every phase, as in {@link #form}.
+         */
+        Layer defocusedLayer(Scene scene, DefocusOtf defocus, double strength) {
+            float[] fine = scene.render(fineCoord(0), fineCoord(0), 1.0 / ss, pw, ph, 0, 0, 1);
+            double cutoff = s.optics().cutoffCyclesPerPx() / ss;
+            float[] lotf = new float[pw * ph];
+            for (int v = 0; v < ph; v++) {
+                double fy = Fft2D.signedIndex(v, ph) / (double) ph;
+                for (int u = 0; u < pw; u++) {
+                    double fx = Fft2D.signedIndex(u, pw) / (double) pw;
+                    lotf[v * pw + u] = (float) defocus.at(Math.sqrt(fx * fx + fy * fy) / cutoff);
+                }
             }
-            fft.inverse(c);
-            return new double[][] {bin(c, 0), modulated ? bin(c, 1) : null};
+            int nA = params.nAngles();
+            double[][] parts = new double[1 + 2 * nA][];
+            float[][] image = new float[1][];
+            IntStream.range(0, 1 + nA).parallel().forEach(job -> {
+                double kx = job == 0 ? 0 : params.angle(job - 1).kx(), ky = job == 0 ? 0 : params.angle(job - 1).ky();
+                float[] c = modulate(fine, pw, ph, kx, ky);
+                Fft2D fft = Fft2D.of(pw, ph);
+                fft.forward(c);
+                for (int i = 0; i < lotf.length; i++) {
+                    c[2 * i] *= lotf[i];
+                    c[2 * i + 1] *= lotf[i];
+                }
+                fft.inverse(c);
+                if (job == 0) {
+                    parts[0] = bin(c, 0);
+                    image[0] = c;
+                } else {
+                    parts[2 * job - 1] = bin(c, 0);
+                    parts[2 * job] = bin(c, 1);
+                }
+            });
+            double[] wf = parts[0];
+            double[][] planes = new double[3 * nA][];
+            for (int a = 0; a < nA; a++) {
+                AngleParameters ap = params.angle(a);
+                double[] re = parts[2 * a + 1], im = parts[2 * a + 2];
+                double m = s.patterned() ? ap.modulation() : 0;
+                for (int n = 0; n < 3; n++) {
+                    double c = m * Math.cos(ap.phase(n)), sn = m * Math.sin(ap.phase(n));
+                    double[] p = new double[w * h];
+                    for (int i = 0; i < p.length; i++) p[i] = wf[i] + c * re[i] - sn * im[i];
+                    planes[3 * a + n] = p;
+                }
+            }
+            float[] img = image[0];
+            float[] out2x = new float[4 * w * h];
+            for (int i = 0; i < 2 * h; i++) {
+                double fi = ss * (i / 2.0 + 0.5) - 0.5;
+                for (int j = 0; j < 2 * w; j++) out2x[i * 2 * w + j] = (float) bilinear(img, ss * (j / 2.0 + 0.5) - 0.5, fi);
+            }
+            return new Layer(strength, planes, wf, out2x);
         }
 
         /** Camera integration: mean of the s x s fine samples of each raw pixel (part 0 real, 1 imaginary). */
