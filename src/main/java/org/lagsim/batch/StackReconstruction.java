@@ -66,9 +66,11 @@ public final class StackReconstruction {
         public final IlluminationParameters parameters;
         public final FilterSettings filters;
         public final QualityReport report;
+        private final Optics optics;
+        private final List<String> filterWarnings;
 
         ChannelEstimate(int channel, int slice, int frame, double background, IlluminationParameters parameters,
-                        FilterSettings filters, QualityReport report) {
+                        FilterSettings filters, QualityReport report, Optics optics) {
             this.channel = channel;
             this.slice = slice;
             this.frame = frame;
@@ -76,18 +78,36 @@ public final class StackReconstruction {
             this.parameters = parameters;
             this.filters = filters;
             this.report = report;
+            this.optics = optics;
+            this.filterWarnings = filterWarnings(channel, optics, parameters, filters);
         }
 
         /** The same estimate with other filter settings (the Parameter chooser tests filters on one estimate). */
         public ChannelEstimate withFilters(FilterSettings f) {
-            return new ChannelEstimate(channel, slice, frame, background, parameters, f, report);
+            return new ChannelEstimate(channel, slice, frame, background, parameters, f, report, optics);
+        }
+
+        /** The pattern's warnings (QualityReport), then those of the filter settings with this pattern (OTF attenuation). */
+        public List<String> warnings() {
+            List<String> w = new ArrayList<>(report.warnings());
+            w.addAll(filterWarnings);
+            return w;
         }
 
         /** Lines for the log and the result's metadata. */
         public String text() {
-            return String.format(Locale.ROOT, "Channel %d: pattern estimated on slice %d, frame %d; background %.1f ADU; %s%n%s%n%s",
-                    channel + 1, slice + 1, frame + 1, background, filters, parameters, report.text());
+            StringBuilder s = new StringBuilder(String.format(Locale.ROOT, "Channel %d: pattern estimated on slice %d, frame %d; background %.1f ADU; %s%n%s%n%s",
+                    channel + 1, slice + 1, frame + 1, background, filters, parameters, report.text()));
+            for (String w : filterWarnings) s.append("  WARNING: ").append(w).append('\n');
+            return s.toString();
         }
+    }
+
+    /** Warnings about filter settings that do not suit the pattern (OTF attenuation without overlap), each naming the channel. */
+    public static List<String> filterWarnings(int channel, Optics optics, IlluminationParameters parameters, FilterSettings filters) {
+        String w = ReconstructionPlan.attenuationWarning(optics, parameters, filters);
+        return w == null ? Collections.<String>emptyList()
+                : Collections.singletonList(String.format(Locale.ROOT, "channel %d: %s", channel + 1, w));
     }
 
     /** What a run did: the result size, the per-channel estimates and every warning. */
@@ -106,7 +126,7 @@ public final class StackReconstruction {
         /** The estimates' warnings, then the data warnings (negative values, saturation) with their frame counts. */
         public List<String> warnings() {
             List<String> w = new ArrayList<>();
-            for (ChannelEstimate e : estimates) w.addAll(e.report.warnings());
+            for (ChannelEstimate e : estimates) w.addAll(e.warnings());
             w.addAll(dataWarnings);
             return w;
         }
@@ -139,7 +159,7 @@ public final class StackReconstruction {
         FilterSettings fs = req.adaptiveWiener() ? AdaptiveDefaults.adapt(req.filters(), f, bg, o, p) : req.filters();
         double expected = req.lens() == Lens.CUSTOM ? Double.NaN : ResolutionTable.expectedGain(req.lens(), o.emissionNm(), req.mode());
         String from = req.lens().label() + " lens in " + req.mode().label() + " mode";
-        return new ChannelEstimate(c, z, t, bg, p, fs, new QualityReport(c, o, expected, from, p, r));
+        return new ChannelEstimate(c, z, t, bg, p, fs, new QualityReport(c, o, expected, from, p, r), o);
     }
 
     /** The slice whose widefield image is sharpest (Sharpness), at frame t. */

@@ -8,6 +8,7 @@ import org.lagsim.estimate.NoPatternFoundException;
 import org.lagsim.estimate.ParametersJson;
 import org.lagsim.batch.Cancellation;
 import org.lagsim.batch.FramePipeline;
+import org.lagsim.batch.StackReconstruction;
 import org.lagsim.io.TiffStackWriter;
 import org.lagsim.ij.AlignmentImages;
 import org.lagsim.layout.CameraLayout;
@@ -178,6 +179,10 @@ final class ReconstructCommand implements Command {
         out.println(report);
         info.append(optics).append('\n').append(String.format(Locale.ROOT, "background %.2f ADU, parameters estimated on frame %d%n", bg, ef + 1))
                 .append(report).append('\n');
+        for (String w : StackReconstruction.filterWarnings(Math.max(channel, 0), optics, params, filters)) {
+            out.println("WARNING: " + w);
+            info.append("WARNING: ").append(w).append('\n');
+        }
         if (p.has("--params-out")) OutputFile.writeParameters(new File(p.required("--params-out")), out, params, optics, r);
         return ReconstructionPlan.create(ref.width(), ref.height(), optics, params, filters);
     }

@@ -283,7 +283,7 @@ public final class IjReconstruction {
                 angles.add(m);
             }
             ch.put("angles", angles);
-            ch.put("warnings", e.report.warnings());
+            ch.put("warnings", e.warnings());
             channels.add(ch);
         }
         root.put("channels", channels);

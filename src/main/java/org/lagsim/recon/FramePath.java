@@ -218,7 +218,7 @@ final class FramePath {
                 double o = plan.weightedOtf(fx, Spectra.frequency(v, hp) + dy / hp, true);
                 if (o == 0) continue;
                 int dv = Fft2D.binOf(Fft2D.signedIndex(v, hp) - iy, h2);
-                float w = (float) (o / mu * ReconstructionPlan.studyGain * scale * symmetricFilter(filter, du, dv));
+                float w = (float) (o / mu * scale * symmetricFilter(filter, du, dv));
                 if (w == 0) continue;
                 if (du <= w2 / 2) direct.add(2 * v, dv * half2 + du, w);
                 if (du == 0 || du >= w2 / 2) conj.add(2 * v, ((h2 - dv) % h2) * half2 + (w2 - du) % w2, w);

@@ -32,8 +32,10 @@ public final class ReconstructionPlan {
     private final FramePath path;
     /** Kept while memory allows, for {@link #withFilters}: the costliest table of a plan. */
     private final SoftReference<float[]> keptDenominator;
+    /** With attenuation, the denominator without the notch (for the in-focus transfer); null without. */
+    private final SoftReference<float[]> keptPlainDenominator;
 
-    private ReconstructionPlan(int width, int height, Optics optics, IlluminationParameters params, FilterSettings filters, float[] den) {
+    private ReconstructionPlan(int width, int height, Optics optics, IlluminationParameters params, FilterSettings filters, float[] den, float[] den0) {
         this.width = width;
         this.height = height;
         this.optics = optics;
@@ -44,7 +46,10 @@ public final class ReconstructionPlan {
         this.w2 = 2 * wp;
         this.h2 = 2 * hp;
         if (den == null) den = denominator();
+        if (filters.attenuation() && den0 == null) den0 = denominator(false);
+        if (!filters.attenuation()) den0 = null;
         keptDenominator = new SoftReference<>(den);
+        keptPlainDenominator = new SoftReference<>(den0);
         RichardsonLucy rlOut = null;
         if (filters.scheme().rlOut()) {
             // RL out: the combined bands are the object seen through the effective OTF den(g); normalise it to 1 at 0.
@@ -61,11 +66,18 @@ public final class ReconstructionPlan {
                     otf[v * wp + u] = (float) optics.otf(Spectra.frequency(u, wp), Spectra.frequency(v, hp));
             rlIn = new RichardsonLucy(wp, hp, otf);
         }
-        path = new FramePath(this, outputFilter(den), rlIn, rlOut);
+        path = new FramePath(this, outputFilter(den, den0), rlIn, rlOut);
     }
 
-    /** Wiener: A / (den + w^2), scaled to unit transfer at zero frequency; RL out: 1 / den(0). */
-    private float[] outputFilter(float[] den) {
+    /**
+     * Wiener: A / (den + w^2), scaled to unit transfer at zero frequency; RL out: 1 / den(0). With
+     * OTF attenuation the in-focus light's transfer is kept exactly as it is without: the filter is
+     * A u den0 / (den (den0 + w^2)), den0 the denominator without the notch, so the notch changes
+     * which band each frequency is taken from but not how much of it the result keeps. (Dividing
+     * the notched sum by den + w^2 instead lets w^2 act on the smaller notched denominator: with a
+     * pattern near or beyond the cutoff the low frequencies then lost up to 14 % against the rest.)
+     */
+    private float[] outputFilter(float[] den, float[] den0) {
         float[] outputFilter = new float[w2 * h2];
         if (filters.scheme().rlOut()) {
             java.util.Arrays.fill(outputFilter, (float) (1 / (double) den[0]));
@@ -77,9 +89,8 @@ public final class ReconstructionPlan {
         double exponent = Math.sqrt(2) * filters.apoStrength();
         // Unit transfer at zero frequency, den/(den + w^2) = 1 there: the output's intensity units
         // (those of one raw image) then do not depend on the Wiener parameter.
-        double unit = (den[0] + w2p) / den[0];
-        float[] denOff = studyFlat && filters.attenuation() ? denominator(false) : null;
-        if (denOff != null) unit = (denOff[0] + w2p) / denOff[0];
+        float[] plain = den0 != null ? den0 : den;
+        double unit = (plain[0] + w2p) / plain[0];
         for (int v = 0; v < h2; v++) {
             double gy = Fft2D.signedIndex(v, h2) / (double) hp;
             for (int u = 0; u < w2; u++) {
@@ -87,8 +98,10 @@ public final class ReconstructionPlan {
                 double r = Math.sqrt(gx * gx + gy * gy) / apoRadius;
                 double apo = r >= 1 ? 0 : Math.pow(1 - r, exponent);
                 int i = v * w2 + u;
-                double wf = denOff == null ? w2p : den[i] > 0 ? w2p * den[i] / denOff[i] : w2p;
-                outputFilter[i] = (float) (unit * apo / (den[i] + wf));
+                double f;
+                if (den0 == null) f = unit * apo / (den[i] + w2p);
+                else f = den[i] > 0 ? unit * apo * den0[i] / ((double) den[i] * (den0[i] + w2p)) : 0;
+                outputFilter[i] = (float) f;
             }
         }
         return outputFilter;
@@ -96,66 +109,106 @@ public final class ReconstructionPlan {
 
     /**
      * OTF used to weight a band at detection frequency (fx, fy) cycles/px: the detection OTF, times
-     * the optical-sectioning notch around the band's own origin when OTF attenuation is on.
+     * the optical-sectioning notch around the band's own origin when OTF attenuation is on. Both
+     * the zero order (shifted false) and the shifted bands are notched: the fringes of a 2-beam
+     * pattern reach through the whole depth, so a defocused layer's light is in the shifted bands
+     * too, near their own origin, with the contrast of the defocused OTF at the pattern frequency.
      */
     double weightedOtf(double fx, double fy, boolean shifted) {
-        double o = dataOtf(fx, fy);
-        if (o == 0 || !filters.attenuation()) return o;
-        return o * notch(fx, fy, shifted);
+        return weightedOtf(optics, filters, fx, fy, filters.attenuation(), shifted);
     }
 
-    private double w(double fx, double fy, boolean shifted, boolean notched) {
-        return notched ? weightedOtf(fx, fy, shifted) : dataOtf(fx, fy);
+    private static double weightedOtf(Optics optics, FilterSettings filters, double fx, double fy, boolean notched, boolean shifted) {
+        double o = dataOtf(optics, filters, fx, fy);
+        if (o == 0 || !notched) return o;
+        return o * notch(optics, filters, fx, fy);
     }
-
-    // STUDY knobs (temporary)
-    static volatile boolean studyFlat = false;
-    static volatile double studyGain = 1;
-    static volatile double studyPower = 1, studyZeroFwhm = 1, studyShiftFwhm = 1, studyShiftStrength = -1;
 
     /**
      * Transfer function of the bands as they enter the Wiener stage: the detection OTF, or after RL
      * in its linearised effect (the raw images are already partly deconvolved; weighting them with
      * the plain OTF again would deconvolve twice).
      */
-    private double dataOtf(double fx, double fy) {
+    private static double dataOtf(Optics optics, FilterSettings filters, double fx, double fy) {
         double o = optics.otf(fx, fy);
         return filters.scheme().rlIn() ? RichardsonLucy.linearTransfer(o, filters.rlSteps()) : o;
     }
 
     /** Optical-sectioning notch around a band's own origin: 1 - strength exp(-4 ln2 d^2 / FWHM^2), d in 1/um. */
-    private double notch(double fx, double fy, boolean shifted) {
+    private static double notch(Optics optics, FilterSettings filters, double fx, double fy) {
         double dUm = optics.toPerUm(Math.sqrt(fx * fx + fy * fy));
-        double fwhm = filters.attFwhm() * (shifted ? studyShiftFwhm : studyZeroFwhm);
-        double a = shifted && studyShiftStrength >= 0 ? studyShiftStrength : filters.attStrength();
-        return 1 - a * Math.exp(-Math.log(2) * Math.pow(4 * dUm * dUm / (fwhm * fwhm), studyPower));
+        double fwhm = filters.attFwhm();
+        return 1 - filters.attStrength() * Math.exp(-4 * Math.log(2) * dUm * dUm / (fwhm * fwhm));
     }
 
     /**
      * Sum over all bands of (weighted OTF) x (band OTF) at each 2x-grid frequency: the Wiener
-     * denominator without w^2. With attenuation this keeps the in-focus transfer flat (the notch
-     * enters once, as a weight) while the unmodulated out-of-focus light, present only in the zero
-     * order near its origin, is weighted down.
+     * denominator without w^2, with the notch when asked (the notch enters once, as a weight).
      */
     float[] denominator() { return denominator(filters.attenuation()); }
 
-    float[] denominator(boolean notched) {
+    private float[] denominator(boolean notched) {
         float[] den = new float[w2 * h2];
         int nA = params.nAngles();
         for (int v = 0; v < h2; v++) {
             double gy = Fft2D.signedIndex(v, h2) / (double) hp;
             for (int u = 0; u < w2; u++) {
                 double gx = Fft2D.signedIndex(u, w2) / (double) wp;
-                double s = nA * w(gx, gy, false, notched) * dataOtf(gx, gy);
-                for (int a = 0; a < nA; a++) {
-                    AngleParameters ap = params.angle(a);
-                    double px = gx + ap.kx(), py = gy + ap.ky(), mx = gx - ap.kx(), my = gy - ap.ky();
-                    s += w(px, py, true, notched) * dataOtf(px, py) + w(mx, my, true, notched) * dataOtf(mx, my);
-                }
-                den[v * w2 + u] = (float) s;
+                den[v * w2 + u] = (float) bandSum(optics, filters, params, gx, gy, notched, nA);
             }
         }
         return den;
+    }
+
+    /** Sum over the bands of weight x transfer at output frequency (gx, gy), zero order first. */
+    private static double bandSum(Optics optics, FilterSettings filters, IlluminationParameters params, double gx, double gy, boolean notched, int nA) {
+        double s = nA * weightedOtf(optics, filters, gx, gy, notched, false) * dataOtf(optics, filters, gx, gy);
+        for (int a = 0; a < nA; a++) {
+            AngleParameters ap = params.angle(a);
+            double px = gx + ap.kx(), py = gy + ap.ky(), mx = gx - ap.kx(), my = gy - ap.ky();
+            s += weightedOtf(optics, filters, px, py, notched, true) * dataOtf(optics, filters, px, py)
+                    + weightedOtf(optics, filters, mx, my, notched, true) * dataOtf(optics, filters, mx, my);
+        }
+        return s;
+    }
+
+    /**
+     * With OTF attenuation: the shifted bands' share of the weight at zero frequency, 0 to 1 (NaN
+     * without attenuation). The notch takes the zero order's low frequencies and the shifted bands
+     * must supply them; at zero frequency the out-of-focus light that remains is about 1 minus this
+     * share of what it was. A pattern well inside the OTF (60X water lens, 0.67 of the cutoff) gives
+     * about 0.95; one at or beyond the cutoff (TIRF) gives 0: the notch can then not tell
+     * out-of-focus light from in-focus light.
+     */
+    public static double attenuationOverlap(Optics optics, IlluminationParameters params, FilterSettings filters) {
+        if (!filters.attenuation()) return Double.NaN;
+        int nA = params.nAngles();
+        double zero = nA * weightedOtf(optics, filters, 0, 0, true, false) * dataOtf(optics, filters, 0, 0);
+        double all = bandSum(optics, filters, params, 0, 0, true, nA);
+        return all > 0 ? (all - zero) / all : 0;
+    }
+
+    /** Below this {@link #attenuationOverlap} a run with OTF attenuation gets a warning (docs/filters.md: how it was chosen). */
+    public static final double MIN_ATTENUATION_OVERLAP = 0.5;
+
+    /**
+     * The warning for OTF attenuation with a pattern that leaves the notched low frequencies to
+     * bands too weak to supply them, or null (also without attenuation).
+     */
+    public static String attenuationWarning(Optics optics, IlluminationParameters params, FilterSettings filters) {
+        double overlap = attenuationOverlap(optics, params, filters);
+        if (!(overlap < MIN_ATTENUATION_OVERLAP)) return null;
+        double kMax = 0;
+        for (int a = 0; a < params.nAngles(); a++) kMax = Math.max(kMax, params.angle(a).kMagnitude() / optics.cutoffCyclesPerPx());
+        return String.format(java.util.Locale.ROOT,
+                "OTF attenuation with the pattern at %.2fx the OTF cutoff: the shifted bands %s, so the notch cannot tell out-of-focus "
+                        + "light from in-focus light and removes only about %.0f %% of the out-of-focus light at the lowest frequencies "
+                        + "(the in-focus image is kept, at the noise of the weak shifted bands); for TIRF or thin samples reconstruct "
+                        + "without attenuation; for thick samples use a pattern well inside the OTF (below about %.2fx the cutoff, "
+                        + "e.g. the 60X water lens in optical-sectioning mode at 0.67x)",
+                kMax, kMax >= 1 ? "lie beyond the cutoff and do not overlap the notch" : String.format(java.util.Locale.ROOT,
+                        "carry only %.0f %% of the notched low frequencies", 100 * overlap),
+                100 * overlap, 0.8);
     }
 
     /**
@@ -164,7 +217,7 @@ public final class ReconstructionPlan {
     public static ReconstructionPlan create(int width, int height, Optics optics, IlluminationParameters params, FilterSettings filters) {
         if (width < 64 || height < 64)
             throw new IllegalArgumentException("field is " + width + "x" + height + " px; SIM needs at least 64x64 px");
-        return new ReconstructionPlan(width, height, optics, params, filters, null);
+        return new ReconstructionPlan(width, height, optics, params, filters, null, null);
     }
 
     /**
@@ -179,11 +232,12 @@ public final class ReconstructionPlan {
                 && (!f.attenuation() || f.attStrength() == filters.attStrength() && f.attFwhm() == filters.attFwhm())
                 && f.scheme().rlIn() == filters.scheme().rlIn()
                 && (!f.scheme().rlIn() || f.rlSteps() == filters.rlSteps());
-        return new ReconstructionPlan(width, height, optics, params, f, sameWeights ? keptDenominator.get() : null);
+        return new ReconstructionPlan(width, height, optics, params, f, sameWeights ? keptDenominator.get() : null,
+                sameWeights ? keptPlainDenominator.get() : null);
     }
 
     /** The output filter on the 2x grid (FFT order), for tests. */
-    float[] outputFilter() { return outputFilter(denominator()); }
+    float[] outputFilter() { return outputFilter(denominator(), filters.attenuation() ? denominator(false) : null); }
 
     public int width() { return width; }
     public int height() { return height; }

@@ -12,7 +12,7 @@ public final class AttenuationStudy {
     static final int SIZE = 128, N2 = 2 * SIZE, BORDER = 12;
 
     public static void main(String[] args) {
-        double[][] layers = {{1, 800}, {3, 800}, {1, 1500}, {3, 1500}};
+        double[][] layers = {{1, 1}, {3, 1}, {1, 2}, {3, 2}, {1, 5}, {3, 5}};
         double[] photons = {300, 3000};
         String[] variants = args.length > 0 ? args : new String[] {"v0", "flat", "fw0.8", "fw1.6", "p2", "z0.7", "s0.7"};
         for (double ph : photons) {
@@ -23,16 +23,14 @@ public final class AttenuationStudy {
                 SimulatedStack ideal = Simulator.simulate(b.peakPhotons(1e6).readNoise(0).build());
                 SimulatedStack[] thick = new SimulatedStack[layers.length];
                 for (int l = 0; l < layers.length; l++)
-                    thick[l] = Simulator.simulate(b.peakPhotons(ph).readNoise(1.5).outOfFocus(layers[l][0], layers[l][1]).build());
+                    thick[l] = Simulator.simulate(SimulationSettings.preset("water60x").size(SIZE).sample(SimulationSettings.Sample.MIXED).peakPhotons(ph).seed(seed).defocusedLayer(layers[l][0], layers[l][1]).build());
                 FilterScheme[] schemes = {FilterScheme.WIENER, FilterScheme.RL_WIENER};
                 for (int si = 0; si < 2; si++) {
                     FilterSettings off = FilterSettings.builder().scheme(schemes[si]).build();
                     FilterSettings on = off.toBuilder().attenuation(true).build();
-                    reset();
                     float[] ref = recon(ideal, off);
                     double eOff = Metrics.nrmsAfterAffineFit(recon(thin, off), ref, N2, N2, BORDER);
                     for (int vi = 0; vi < variants.length; vi++) {
-                        set(variants[vi]);
                         float[] thinOn = recon(thin, on);
                         double[] a = acc[si][vi];
                         a[0] += eOff / 3;
@@ -43,7 +41,6 @@ public final class AttenuationStudy {
                             a[2] += Metrics.nrmsAfterAffineFit(thickOn, ref, N2, N2, BORDER) / (3 * layers.length);
                             a[3] += haze(thickOn, thinOn, thin, t) / (3 * layers.length);
                         }
-                        reset();
                     }
                 }
             }
@@ -56,26 +53,7 @@ public final class AttenuationStudy {
         }
     }
 
-    static void reset() {
-        ReconstructionPlan.studyFlat = false;
-        ReconstructionPlan.studyPower = 1;
-        ReconstructionPlan.studyZeroFwhm = 1;
-        ReconstructionPlan.studyShiftFwhm = 1;
-        ReconstructionPlan.studyShiftStrength = -1;
-    }
-
-    static void set(String v) {
-        reset();
-        for (String part : v.split("\\+")) {
-            if (part.equals("flat")) ReconstructionPlan.studyFlat = true;
-            else if (part.startsWith("fw")) { double f = Double.parseDouble(part.substring(2)); ReconstructionPlan.studyZeroFwhm = f; ReconstructionPlan.studyShiftFwhm = f; }
-            else if (part.startsWith("p")) ReconstructionPlan.studyPower = Double.parseDouble(part.substring(1));
-            else if (part.startsWith("z")) ReconstructionPlan.studyZeroFwhm = Double.parseDouble(part.substring(1));
-            else if (part.startsWith("s")) ReconstructionPlan.studyShiftFwhm = Double.parseDouble(part.substring(1));
-            else if (part.startsWith("a")) ReconstructionPlan.studyShiftStrength = Double.parseDouble(part.substring(1));
-        }
-    }
-
+    static void reset() {}
     static float[] recon(SimulatedStack s, FilterSettings fs) {
         return ReconstructionPlan.create(SIZE, SIZE, s.optics(), s.parameters(), fs).reconstruct(s.frame(0), s.cameraOffset());
     }

@@ -21,19 +21,17 @@ public final class OverlapStudy {
                         SimulationSettings.Builder b = SimulationSettings.preset(preset).kFractionOfCutoff(f).size(SIZE).peakPhotons(3000).seed(seed);
                         SimulatedStack thin = Simulator.simulate(b.build());
                         SimulatedStack thick = Simulator.simulate(b.outOfFocus(3, 1500).build());
+                        if (seed > 100) thick = null;
                         FilterSettings off = FilterSettings.builder().scheme(sc).build(), on = off.toBuilder().attenuation(true).build();
                         float[] tOff = AttenuationStudy.recon(thin, off);
-                        for (int v = 0; v < 2; v++) {
-                            ReconstructionPlan.studyFlat = v == 1;
-                            float[] tOn = AttenuationStudy.recon(thin, on);
-                            acc[3 * v] += meanLoss(tOn, tOff) / 3;
-                            acc[3 * v + 1] += AttenuationStudy.haze(AttenuationStudy.recon(thick, on), tOn, thin, thick) / 3;
-                            ReconstructionPlan.studyFlat = false;
-                        }
+                        float[] tOn = AttenuationStudy.recon(thin, on);
+                        acc[0] += meanLoss(tOn, tOff) / 3;
+                        acc[1] += AttenuationStudy.haze(AttenuationStudy.recon(thick, on), tOn, thin, thick) / 3;
+                        acc[3] += ReconstructionPlan.attenuationOverlap(thin.optics(), thin.parameters(), on) / 3;
                         acc[2] += AttenuationStudy.haze(AttenuationStudy.recon(thick, off), tOff, thin, thick) / 3;
                     }
-                    System.out.printf(Locale.ROOT, "%-9s %-18s k/cutoff %.2f: old: mean loss %5.1f %% haze kept %.3f | flat: mean loss %5.1f %% haze kept %.3f | no attenuation haze %.3f%n",
-                            preset, sc.label(), f, 100 * acc[0], acc[1], 100 * acc[3], acc[4], acc[2]);
+                    System.out.printf(Locale.ROOT, "%-9s %-18s k/cutoff %.2f: overlap %.3f | mean loss %5.1f %% | haze kept %.3f of %.3f without attenuation: ratio %.3f%n",
+                            preset, sc.label(), f, acc[3], 100 * acc[0], acc[1], acc[2], acc[1] / acc[2]);
                 }
     }
 
