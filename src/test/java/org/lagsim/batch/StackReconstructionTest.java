@@ -53,6 +53,23 @@ class StackReconstructionTest {
     }
 
     @Test
+    void attenuationWithAPatternBeyondTheCutoffIsWarnedInTheEstimateAndTheRunsWarnings() {
+        SimFrame tirf = Simulator.simulate(SimulationSettings.preset("tirf100x").size(96).seed(4).build()).frame(0);
+        RawLayout one = RawLayout.of(1, 9, 1, RawOrder.PHASES_FASTEST);
+        FilterSettings att = FilterSettings.builder().attenuation(true).build();
+        ReconstructionRequest req = new ReconstructionRequest(Collections.singletonList(OPTICS), Lens.TIRF_100X, SlmMode.TIRF_SIM, att,
+                false, 0, 0, -1, 1);
+        StackReconstruction.Result r = StackReconstruction.run(one, (c, z, t) -> tirf, req, StackReconstruction.QualityGate.ALWAYS,
+                ProgressListener.SILENT, Cancellation.NEVER);
+        StackReconstruction.ChannelEstimate e = r.estimates.get(0);
+        assertTrue(e.warnings().stream().anyMatch(w -> w.startsWith("channel 1: OTF attenuation with the pattern at")), e.text());
+        assertTrue(e.text().contains("WARNING: channel 1: OTF attenuation"), e.text());
+        assertTrue(r.warnings().containsAll(e.warnings()), "the run's warnings (Fiji log, batch log) include it: " + r.warnings());
+        assertTrue(e.withFilters(FilterSettings.DEFAULT).warnings().stream().noneMatch(w -> w.contains("OTF attenuation")),
+                "without attenuation there is nothing to warn about");
+    }
+
+    @Test
     void reconstructsEveryFrameWithProgressToTheEnd() {
         double[] last = {0, Double.NaN};
         AtomicInteger events = new AtomicInteger();

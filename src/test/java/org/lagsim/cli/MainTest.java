@@ -74,6 +74,25 @@ class MainTest {
     }
 
     @Test
+    void attenuationWithAPatternBeyondTheCutoffIsWarnedInTheReportAndTheInfo() throws Exception {
+        File tirf = rawStack("tirf.tif", 128, 1);
+        Result r = run(reconstruct(tirf, "--attenuation"));
+        assertEquals(0, r.code(), r.err());
+        assertTrue(r.out().contains("WARNING: channel 1: OTF attenuation with the pattern at 1.0") && r.out().contains("do not overlap the notch"), r.out());
+        String info = TiffIO.read(dir.resolve("out.tif").toFile()).info();
+        assertTrue(info != null && info.contains("OTF attenuation with the pattern at"), "the warning belongs in the result's Info too: " + info);
+        Result plain = run(reconstruct(tirf));
+        assertFalse(plain.out().contains("OTF attenuation with"), plain.out());
+
+        SimulatedStack s = Simulator.simulate(SimulationSettings.preset("water60x").size(128).seed(3).build());
+        File water = dir.resolve("water.tif").toFile();
+        TiffIO.writeUint16(water, s.rawPlanes(), 128, 128, 108);
+        Result w = run("reconstruct", "--input", water.getPath(), "--output", dir.resolve("w.tif").toString(), "--na", "1.2", "--emission", "600", "--attenuation");
+        assertEquals(0, w.code(), w.err());
+        assertFalse(w.out().contains("OTF attenuation with"), "a 60X water pattern (0.67x the cutoff) overlaps the notch: " + w.out());
+    }
+
+    @Test
     void planeCountNotAMultipleOfNineIsRejected() throws Exception {
         File in = floatStack("ten.tif", 64, 64, 10, Float.NaN, false);
         assertRejected(in, reconstruct(in), "10 planes", "multiple of 9", "3 angles x 3 phases");
