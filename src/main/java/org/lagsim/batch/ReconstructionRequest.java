@@ -26,6 +26,7 @@ public final class ReconstructionRequest {
     private final int estimationFrame;
     private final double background;
     private final int threads;
+    private final Sectioning sectioning;
 
     /**
      * @param optics one per channel
@@ -36,6 +37,17 @@ public final class ReconstructionRequest {
      */
     public ReconstructionRequest(List<Optics> optics, Lens lens, SlmMode mode, FilterSettings filters, boolean adaptiveWiener,
                                  int estimationSlice, int estimationFrame, double background, int threads) {
+        this(optics, lens, mode, filters, adaptiveWiener, estimationSlice, estimationFrame, background, threads, Sectioning.OFF);
+    }
+
+    /**
+     * @param sectioning optical sectioning: off (the filters as given), on, or auto (on when the
+     *     measured out-of-focus light is above {@link org.lagsim.estimate.OutOfFocusLight#SECTIONING_THRESHOLD})
+     */
+    public ReconstructionRequest(List<Optics> optics, Lens lens, SlmMode mode, FilterSettings filters, boolean adaptiveWiener,
+                                 int estimationSlice, int estimationFrame, double background, int threads, Sectioning sectioning) {
+        if (sectioning == null) throw new IllegalArgumentException("choose optical sectioning: auto, on or off");
+        this.sectioning = sectioning;
         if (optics.isEmpty()) throw new IllegalArgumentException("give the optics of at least one channel");
         if (estimationSlice < 0 || estimationFrame < 0)
             throw new IllegalArgumentException("estimation slice/frame must be 0 (automatic) or a 1-based index");
@@ -57,6 +69,7 @@ public final class ReconstructionRequest {
     public SlmMode mode() { return mode; }
     public FilterSettings filters() { return filters; }
     public boolean adaptiveWiener() { return adaptiveWiener; }
+    public Sectioning sectioning() { return sectioning; }
     public int estimationSlice() { return estimationSlice; }
     public int estimationFrame() { return estimationFrame; }
     public double background() { return background; }
@@ -79,6 +92,7 @@ public final class ReconstructionRequest {
         s.append("lens=").append(lens.label()).append(", SLM mode=").append(mode.label());
         for (int c = 0; c < optics.size(); c++) s.append(", channel ").append(c + 1).append(": ").append(optics.get(c));
         s.append(", ").append(adaptiveWiener ? "Wiener parameter adapted to the data, " : "").append(filters);
+        if (sectioning != Sectioning.OFF) s.append(", optical sectioning ").append(sectioning.key());
         s.append(String.format(Locale.ROOT, ", estimation slice=%s, estimation frame=%s, background=%s",
                 estimationSlice == 0 ? "sharpest" : String.valueOf(estimationSlice),
                 estimationFrame == 0 ? "first" : String.valueOf(estimationFrame),

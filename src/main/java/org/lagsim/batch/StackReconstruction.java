@@ -3,6 +3,7 @@ package org.lagsim.batch;
 import org.lagsim.estimate.EstimationResult;
 import org.lagsim.estimate.IlluminationEstimator;
 import org.lagsim.estimate.NoPatternFoundException;
+import org.lagsim.estimate.OutOfFocusLight;
 import org.lagsim.estimate.QualityReport;
 import org.lagsim.layout.RawLayout;
 import org.lagsim.layout.Sharpness;
@@ -66,9 +67,12 @@ public final class StackReconstruction {
         public final IlluminationParameters parameters;
         public final FilterSettings filters;
         public final QualityReport report;
+        /** The optical-sectioning line ("out-of-focus light 62 %: optical sectioning on (...)"). */
+        public final String sectioning;
 
         ChannelEstimate(int channel, int slice, int frame, double background, IlluminationParameters parameters,
-                        FilterSettings filters, QualityReport report) {
+                        FilterSettings filters, QualityReport report, String sectioning) {
+            this.sectioning = sectioning;
             this.channel = channel;
             this.slice = slice;
             this.frame = frame;
@@ -80,13 +84,14 @@ public final class StackReconstruction {
 
         /** The same estimate with other filter settings (the Parameter chooser tests filters on one estimate). */
         public ChannelEstimate withFilters(FilterSettings f) {
-            return new ChannelEstimate(channel, slice, frame, background, parameters, f, report);
+            return new ChannelEstimate(channel, slice, frame, background, parameters, f, report, sectioning);
         }
 
         /** Lines for the log and the result's metadata. */
         public String text() {
-            return String.format(Locale.ROOT, "Channel %d: pattern estimated on slice %d, frame %d; background %.1f ADU; %s%n%s%n%s",
-                    channel + 1, slice + 1, frame + 1, background, filters, parameters, report.text());
+            return String.format(Locale.ROOT, "Channel %d: pattern estimated on slice %d, frame %d; background %.1f ADU; %s%n%s%n%s%s",
+                    channel + 1, slice + 1, frame + 1, background, filters, parameters, report.text(),
+                    sectioning == null ? "" : "  " + sectioning + "\n");
         }
     }
 
@@ -137,9 +142,11 @@ public final class StackReconstruction {
         EstimationResult r = IlluminationEstimator.estimateDetailed(f, o, bg, req.estimationSettings(c));
         IlluminationParameters p = r.parameters();
         FilterSettings fs = req.adaptiveWiener() ? AdaptiveDefaults.adapt(req.filters(), f, bg, o, p) : req.filters();
+        OutOfFocusLight oof = r.allFound() ? OutOfFocusLight.measure(f, o, bg, p) : null;
+        Sectioning.Decision d = req.sectioning().decide(fs, oof);
         double expected = req.lens() == Lens.CUSTOM ? Double.NaN : ResolutionTable.expectedGain(req.lens(), o.emissionNm(), req.mode());
         String from = req.lens().label() + " lens in " + req.mode().label() + " mode";
-        return new ChannelEstimate(c, z, t, bg, p, fs, new QualityReport(c, o, expected, from, p, r));
+        return new ChannelEstimate(c, z, t, bg, p, d.filters, new QualityReport(c, o, expected, from, p, r, oof), d.message);
     }
 
     /** The slice whose widefield image is sharpest (Sharpness), at frame t. */

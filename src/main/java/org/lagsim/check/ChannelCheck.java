@@ -1,5 +1,6 @@
 package org.lagsim.check;
 
+import org.lagsim.estimate.OutOfFocusLight;
 import org.lagsim.model.AngleParameters;
 import org.lagsim.model.IlluminationParameters;
 import org.lagsim.model.SimFrame;
@@ -30,10 +31,12 @@ public final class ChannelCheck {
     private final Verdict verdict;
     private final int[] frame;         // {z, t} of the estimation frame, 0-based, or null when not given
     private final FrameSeries series;  // every SIM frame of the channel, or null
+    private final OutOfFocusLight outOfFocus; // of the checked frame, or null without an estimate
 
     private ChannelCheck(int channel, Optics optics, String patternProblem, IlluminationParameters params, NoiseModel noise,
                          IntensityProfile intensity, MotionCheck motion, ModulationMap mcnr, Picture fourierProjections,
-                         ReconCheck recon, Lazy<Picture> mcMap, int[] frame, FrameSeries series) {
+                         ReconCheck recon, Lazy<Picture> mcMap, int[] frame, FrameSeries series, OutOfFocusLight outOfFocus) {
+        this.outOfFocus = outOfFocus;
         this.channel = channel;
         this.optics = optics;
         this.patternProblem = patternProblem;
@@ -105,8 +108,9 @@ public final class ChannelCheck {
             mcm = new Lazy<>(() -> ReconCheck.modulationContrastMap(result.image, result.width, result.height, mcnr, saturated,
                     optics.pixelNm() * frame.width() / result.width / 1000));
         }
+        OutOfFocusLight oof = params == null ? null : OutOfFocusLight.measure(frame, optics, background, params);
         return new ChannelCheck(channel, optics, params == null && patternProblem == null ? "no estimate given" : patternProblem, params,
-                noise, intensity, motion, mcnr, fp, rc, mcm, null, null);
+                noise, intensity, motion, mcnr, fp, rc, mcm, null, null, oof);
     }
 
     /**
@@ -118,7 +122,7 @@ public final class ChannelCheck {
      */
     public ChannelCheck atFrame(int z, int t, FrameSeries series) {
         return new ChannelCheck(channel, optics, patternProblem, params, noise, intensity, motion, mcnr, fourierProjections, recon, mcMap,
-                new int[] {z, t}, series);
+                new int[] {z, t}, series, outOfFocus);
     }
 
     /** The estimated phases, or equidistant ones when there is no estimate. */
@@ -143,6 +147,8 @@ public final class ChannelCheck {
     public ReconCheck recon() { return recon; }
     public Picture modulationContrastMap() { return mcMap == null ? null : mcMap.get(); }
     public Verdict verdict() { return verdict; }
+    /** The out-of-focus light of the checked frame, null without an estimate. */
+    public OutOfFocusLight outOfFocus() { return outOfFocus; }
     /** {z, t} (0-based) of the SIM frame these checks ran on, or null when the caller did not say. */
     public int[] frame() { return frame == null ? null : frame.clone(); }
     /** Motion and MCNR of every SIM frame of the channel, or null (one frame, or not measured). */

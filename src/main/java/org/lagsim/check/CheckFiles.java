@@ -137,6 +137,10 @@ public final class CheckFiles {
             JsonArray reasons = new JsonArray();
             for (String s : c.verdict().reasons()) reasons.add(s);
             o.add("reasons", reasons);
+            JsonArray info = new JsonArray();
+            for (String s : c.verdict().information()) info.add(s);
+            o.add("information", info);
+            if (c.outOfFocus() != null && c.outOfFocus().measurable()) o.addProperty("out_of_focus_fraction", c.outOfFocus().fraction());
             chs.add(o);
         }
         root.add("channels", chs);
@@ -185,6 +189,7 @@ public final class CheckFiles {
                     .append("\">").append(lv).append("</span></h2>\n<ul>");
             for (String r : c.verdict().reasons()) h.append("<li>").append(esc(r)).append("</li>");
             if (c.verdict().reasons().isEmpty()) h.append("<li>every check passed</li>");
+            for (String r : c.verdict().information()) h.append("<li>information: ").append(esc(r)).append("</li>");
             h.append("</ul>\n<table>");
             row(h, "Optics", c.optics().toString());
             row(h, "Noise model", c.noise().toString());

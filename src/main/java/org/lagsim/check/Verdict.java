@@ -1,5 +1,7 @@
 package org.lagsim.check;
 
+import org.lagsim.estimate.OutOfFocusLight;
+
 import java.util.ArrayList;
 import java.util.Collections;
 import java.util.List;
@@ -19,6 +21,7 @@ public final class Verdict {
 
     private Level level = Level.GOOD;
     private final List<String> reasons = new ArrayList<>();
+    private final List<String> information = new ArrayList<>();
 
     Verdict() {}
 
@@ -29,6 +32,8 @@ public final class Verdict {
 
     public Level level() { return level; }
     public List<String> reasons() { return Collections.unmodifiableList(reasons); }
+    /** Lines that inform without lowering the level (the out-of-focus light). */
+    public List<String> information() { return Collections.unmodifiableList(information); }
 
     static Verdict of(ChannelCheck c) {
         Verdict v = new Verdict();
@@ -53,6 +58,16 @@ public final class Verdict {
                         "intensity: the angles' phase-averaged means vary by %.0f %% within a SIM frame (above %.0f %%; %sdimmest angle at %.2f of the brightest)",
                         100 * var, 100 * (var > IntensityProfile.VARIATION_LIMIT ? IntensityProfile.VARIATION_LIMIT : IntensityProfile.VARIATION_GOOD),
                         ip.singleFrame() ? "" : String.format(Locale.ROOT, "decay %.2f %% per plane, ", 100 * ip.decayPerPlane()), min(ip.angleRatio())));
+        }
+        OutOfFocusLight oof = c.outOfFocus();
+        if (oof != null) {
+            String line = oof.describe();
+            if (oof.measurable())
+                line += oof.fraction() >= OutOfFocusLight.SECTIONING_THRESHOLD
+                        ? String.format(Locale.ROOT, " (%.0f %% or more): optical sectioning (RL in + Wiener out with OTF attenuation) removes it; "
+                                + "--sectioning auto and Fast LAG SIM turn it on", 100 * OutOfFocusLight.SECTIONING_THRESHOLD)
+                        : String.format(Locale.ROOT, " (below %.0f %%): no optical sectioning needed", 100 * OutOfFocusLight.SECTIONING_THRESHOLD);
+            v.information.add(line);
         }
         ReconCheck r = c.recon();
         if (r != null) {

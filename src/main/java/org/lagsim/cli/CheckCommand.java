@@ -140,6 +140,7 @@ final class CheckCommand implements Command {
         if (check.recon() != null) out.println("result: " + check.recon());
         out.println("verdict: " + check.verdict().level().label());
         for (String reason : check.verdict().reasons()) out.println("  - " + reason);
+        for (String line : check.verdict().information()) out.println("  information: " + line);
         return check;
     }
 }

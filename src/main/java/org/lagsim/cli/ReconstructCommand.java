@@ -5,6 +5,8 @@ import org.lagsim.align.ChannelAlignment;
 import org.lagsim.estimate.EstimationResult;
 import org.lagsim.estimate.IlluminationEstimator;
 import org.lagsim.estimate.NoPatternFoundException;
+import org.lagsim.estimate.OutOfFocusLight;
+import org.lagsim.batch.Sectioning;
 import org.lagsim.estimate.ParametersJson;
 import org.lagsim.batch.Cancellation;
 import org.lagsim.batch.FramePipeline;
@@ -45,6 +47,8 @@ final class ReconstructCommand implements Command {
                 "SIM reconstruction of every frame (one parameter estimate per channel), 32-bit float output at 2x sampling.")
                 .value("--input", "FILE", "raw TIFF, 9 planes per frame, phases fastest then angles (required)")
                 .value("--output", "FILE", "output TIFF (required; never the input)")))
+                .value("--sectioning", "CHOICE", "optical sectioning: auto (the default without --filter and --attenuation: on when the measured "
+                        + "out-of-focus light is high), on (RL in + Wiener out with OTF attenuation) or off (the filters as given)")
                 .value("--threads", "N", "frames reconstructed in parallel (default: all cores)")
                 .value("--params-in", "FILE", "use these parameters (JSON) instead of estimating (one channel)")
                 .value("--params-out", "FILE", "write the parameters used (JSON; one channel)")
@@ -57,6 +61,7 @@ final class ReconstructCommand implements Command {
     public void run(Options.Parsed p, PrintStream out) throws CliException, IOException {
         File output = new File(p.required("--output"));
         FilterSettings filters = CommonOptions.filters(p);
+        Sectioning sectioning = sectioning(p);
         int threads = p.integer("--threads", Runtime.getRuntime().availableProcessors());
         if (threads < 1) throw CliException.input("--threads " + threads + " must be at least 1");
         String fallback = p.string("--fallback", "none");
@@ -67,12 +72,31 @@ final class ReconstructCommand implements Command {
             return;
         }
         try (RawInput raw = RawInput.read(p, out)) {
-            reconstruct(p, out, raw, output, filters, threads, fallback.equals("widefield"));
+            reconstruct(p, out, raw, output, filters, sectioning, threads, fallback.equals("widefield"));
         }
     }
 
-    private static void reconstruct(Options.Parsed p, PrintStream out, RawInput raw, File output, FilterSettings filters, int threads,
-                                    boolean widefieldFallback) throws CliException, IOException {
+    /**
+     * The sectioning choice: as given, else off when --filter or --attenuation chose the filters, else
+     * auto. On and auto choose the scheme and attenuation themselves, so they refuse --filter/--attenuation.
+     */
+    static Sectioning sectioning(Options.Parsed p) throws CliException {
+        boolean chose = p.has("--filter") || p.flag("--attenuation");
+        if (!p.has("--sectioning")) return chose ? Sectioning.OFF : Sectioning.AUTO;
+        Sectioning s;
+        try {
+            s = Sectioning.parse(p.string("--sectioning", "auto"));
+        } catch (IllegalArgumentException e) {
+            throw CliException.input("--sectioning: " + e.getMessage());
+        }
+        if (s != Sectioning.OFF && chose)
+            throw CliException.input("--sectioning " + s.key() + " chooses the filter scheme and OTF attenuation itself: leave out --filter and "
+                    + "--attenuation, or give --sectioning off to use them as given");
+        return s;
+    }
+
+    private static void reconstruct(Options.Parsed p, PrintStream out, RawInput raw, File output, FilterSettings filters, Sectioning sectioning,
+                                    int threads, boolean widefieldFallback) throws CliException, IOException {
         int ef = CommonOptions.estimationFrame(p, raw);
         SimFrame full = raw.frame(ef);
         CameraLayout.Parts parts = CommonOptions.cameraLayout(p).cut(raw.width(), raw.height(), Widefield.sum(full));
@@ -89,17 +113,18 @@ final class ReconstructCommand implements Command {
         double[] bg = new double[nC];
         StringBuilder info = new StringBuilder("LAG SIM reconstruction (command line) of ").append(raw.file.getName()).append('\n');
         if (nC > 1) info.append(AlignmentImages.CAMERA_PARTS).append(parts).append('\n');
-        // The Settings line, as the Fiji commands write it: align measure reads each channel's optics from it.
-        info.append(AlignmentImages.SETTINGS);
-        for (int c = 0; c < nC; c++) info.append("channel ").append(c + 1).append(": ").append(optics.get(c)).append(", ");
-        info.append(filters).append('\n');
+        StringBuilder channelInfo = new StringBuilder();
         try {
             for (int c = 0; c < nC; c++) {
                 SimFrame ref = nC > 1 ? parts.cut(full, c) : full;
                 if (nC > 1) out.printf(Locale.ROOT, "channel %d (%s):%n", c + 1, parts.region(c));
                 bg[c] = background(p, ref);
-                plans[c] = plan(p, out, ref, ef, optics.get(c), filters, bg[c], info, nC > 1 ? c : -1);
+                plans[c] = plan(p, out, ref, ef, optics.get(c), filters, sectioning, bg[c], channelInfo, nC > 1 ? c : -1);
             }
+            // The Settings line, as the Fiji commands write it: align measure reads each channel's optics from it.
+            info.append(AlignmentImages.SETTINGS);
+            for (int c = 0; c < nC; c++) info.append("channel ").append(c + 1).append(": ").append(optics.get(c)).append(", ");
+            info.append(plans[0].filters()).append('\n').append(channelInfo);
         } catch (NoPatternFoundException e) {
             if (!widefieldFallback) throw CliException.noPattern(e.getMessage() + "; or add --fallback widefield");
             writeWidefieldFallback(raw, background(p, full), output, e.getMessage(), out);
@@ -151,7 +176,7 @@ final class ReconstructCommand implements Command {
      * @throws NoPatternFoundException when an angle's pattern is not found (or the parameters read say so)
      */
     private static ReconstructionPlan plan(Options.Parsed p, PrintStream out, SimFrame ref, int ef, Optics optics, FilterSettings filters,
-                                           double bg, StringBuilder info, int channel) throws CliException, IOException {
+                                           Sectioning sectioning, double bg, StringBuilder info, int channel) throws CliException, IOException {
         long t0 = System.nanoTime();
         IlluminationParameters params;
         EstimationResult r = null;
@@ -165,21 +190,26 @@ final class ReconstructCommand implements Command {
             r = IlluminationEstimator.estimateDetailed(ref, optics, bg, CommonOptions.estimationSettings(p));
             params = r.parameters();
             out.printf(Locale.ROOT, "estimated on frame %d in %.0f ms%n", ef + 1, (System.nanoTime() - t0) / 1e6);
-            report = Report.format(r, optics, CommonOptions.expectedGain(p, optics), CommonOptions.expectedFrom(p));
             if (!r.allFound()) {
+                report = Report.format(r, optics, CommonOptions.expectedGain(p, optics), CommonOptions.expectedFrom(p));
                 out.println(optics);
                 out.println(report);
                 throw new NoPatternFoundException(r.noPatternMessage(channel), r);
             }
         }
-        if (report == null) report = Report.format(params, optics);
+        OutOfFocusLight oof = OutOfFocusLight.measure(ref, optics, bg, params);
+        Sectioning.Decision decision = sectioning.decide(filters, oof);
+        report = r == null ? Report.format(null, params, optics, Double.NaN, "", oof)
+                : Report.format(r, params, optics, CommonOptions.expectedGain(p, optics), CommonOptions.expectedFrom(p), oof);
         out.println(optics);
         out.printf(Locale.ROOT, "background %.2f ADU%s%n", bg, p.has("--background") ? "" : " (estimated)");
         out.println(report);
+        out.println(decision.message);
+        if (decision.filters != filters) out.println(decision.filters);
         info.append(optics).append('\n').append(String.format(Locale.ROOT, "background %.2f ADU, parameters estimated on frame %d%n", bg, ef + 1))
-                .append(report).append('\n');
+                .append(report).append('\n').append(decision.message).append('\n');
         if (p.has("--params-out")) OutputFile.writeParameters(new File(p.required("--params-out")), out, params, optics, r);
-        return ReconstructionPlan.create(ref.width(), ref.height(), optics, params, filters);
+        return ReconstructionPlan.create(ref.width(), ref.height(), optics, params, decision.filters);
     }
 
     /** The widefield image of every frame where the SIM result would go, saying so in the report and in the file's Info. */

@@ -43,6 +43,11 @@ public final class OutOfFocusLight {
     public static final double REFERENCE_LOW = 0.25;
     /** Smallest detection OTF at the pattern frequency for which the fraction is measured. */
     public static final double MIN_TRANSFER = 0.02;
+    /**
+     * Fraction from which automatic optical sectioning turns on (the command line's and Fast LAG
+     * SIM's --sectioning auto), chosen from the calibration in docs/filters.md.
+     */
+    public static final double SECTIONING_THRESHOLD = 0.04;
     private static final int MAX_FIELD = 512;
 
     private final double fraction;
@@ -70,7 +75,8 @@ public final class OutOfFocusLight {
 
     /** One line: "out-of-focus light 62 %" or "out-of-focus light not measured: ...". */
     public String describe() {
-        return measurable() ? String.format(Locale.ROOT, "out-of-focus light %.0f %%", 100 * fraction)
+        // Thin samples read a few percent below 0 (noise and the discrete camera pixels): shown as 0 %.
+        return measurable() ? String.format(Locale.ROOT, "out-of-focus light %.0f %%", 100 * Math.max(0, fraction))
                 : "out-of-focus light not measured: " + reason;
     }
 

@@ -53,6 +53,7 @@ public final class QualityReport {
     private final List<String> notes;
     private final EstimationResult estimate;
     private final boolean lowModulation;
+    private final OutOfFocusLight outOfFocus;
 
     /** Report with the gain expected for a LAG SIM lens and SLM mode (thesis Table 2.1). */
     public QualityReport(int channel, Optics optics, Lens lens, SlmMode mode, IlluminationParameters params) {
@@ -66,6 +67,15 @@ public final class QualityReport {
      * @param estimate the estimator's result for peak contrasts and notes, or null
      */
     public QualityReport(int channel, Optics optics, double expectedGain, String expectedFrom, IlluminationParameters params, EstimationResult estimate) {
+        this(channel, optics, expectedGain, expectedFrom, params, estimate, null);
+    }
+
+    /**
+     * @param outOfFocus the out-of-focus light measured on the estimation frame, or null when not measured
+     */
+    public QualityReport(int channel, Optics optics, double expectedGain, String expectedFrom, IlluminationParameters params, EstimationResult estimate,
+                         OutOfFocusLight outOfFocus) {
+        this.outOfFocus = outOfFocus;
         this.channel = channel;
         this.emissionNm = optics.emissionNm();
         this.expectedGain = expectedGain;
@@ -100,6 +110,8 @@ public final class QualityReport {
     }
 
     public int channel() { return channel; }
+    /** The out-of-focus light of the estimation frame, or null when it was not measured. */
+    public OutOfFocusLight outOfFocus() { return outOfFocus; }
     public double expectedGain() { return expectedGain; }
     public List<Angle> angles() { return angles; }
     public List<String> warnings() { return warnings; }
@@ -141,6 +153,16 @@ public final class QualityReport {
             s.append(String.format(Locale.ROOT, "  detection score (pattern found at %.1f or more; peak contrast in brackets):", PatternDecision.THRESHOLD));
             for (int i = 0; i < angles.size(); i++)
                 s.append(String.format(Locale.ROOT, " %.1f (%.1f)%s", estimate.score(i), estimate.peakContrast(i), estimate.found(i) ? "" : " NOT FOUND"));
+            s.append('\n');
+        }
+        if (outOfFocus != null) {
+            s.append("  ").append(outOfFocus.describe());
+            if (outOfFocus.measurable()) {
+                s.append(" of the light is not modulated as in-focus light is (per angle");
+                for (int i = 0; i < outOfFocus.nAngles(); i++)
+                    s.append(String.format(Locale.ROOT, "%s %.0f %%", i == 0 ? "" : ",", 100 * outOfFocus.fraction(i)));
+                s.append(')');
+            }
             s.append('\n');
         }
         return s.toString();

@@ -48,7 +48,7 @@ public final class IjCheck {
         SimImages src = SimImages.of(raw, s.rawOrder, region(raw, s, recon), s.cameraLayout());
         RawLayout l = src.layout();
         if (recon != null) checkResult(raw, src, recon);
-        ReconstructionRequest req = s.request(l.channels(), false);
+        ReconstructionRequest req = s.request(l.channels(), false, org.lagsim.batch.Sectioning.OFF);
         List<ChannelCheck> out = new ArrayList<>();
         for (int c = 0; c < l.channels(); c++) {
             int z, t;
@@ -88,7 +88,7 @@ public final class IjCheck {
      */
     public static List<ChannelCheck> ofResult(ImagePlus raw, LagSimSettings s, List<StackReconstruction.ChannelEstimate> estimates) {
         SimImages src = SimImages.of(raw, s.rawOrder, null, s.cameraLayout());
-        ReconstructionRequest req = s.request(src.layout().channels(), false);
+        ReconstructionRequest req = s.request(src.layout().channels(), false, org.lagsim.batch.Sectioning.OFF);
         List<ChannelCheck> out = new ArrayList<>();
         for (StackReconstruction.ChannelEstimate e : estimates)
             out.add(channel(src, req, e.channel, e.slice, e.frame, e.background, e.parameters, e.filters, null, null, true));
@@ -214,7 +214,9 @@ public final class IjCheck {
                 rt.addValue("Resolution (nm)", c.recon().resolutionNm());
                 rt.addValue("Artefact spots", c.recon().artefactSpots().size());
             }
+            rt.addValue("Out-of-focus light", c.outOfFocus() != null && c.outOfFocus().measurable() ? c.outOfFocus().fraction() : Double.NaN);
             rt.addValue("Reasons", String.join("; ", c.verdict().reasons()));
+            rt.addValue("Information", String.join("; ", c.verdict().information()));
         }
         return rt;
     }

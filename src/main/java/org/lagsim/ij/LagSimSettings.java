@@ -2,6 +2,7 @@ package org.lagsim.ij;
 
 import ij.Prefs;
 import org.lagsim.batch.ReconstructionRequest;
+import org.lagsim.batch.Sectioning;
 import org.lagsim.layout.CameraLayout;
 import org.lagsim.layout.CameraSplit;
 import org.lagsim.layout.RawOrder;
@@ -34,6 +35,8 @@ public final class LagSimSettings {
     public String emissions = "525";
     public RawOrder rawOrder = RawOrder.PHASES_FASTEST;
     public FilterSettings filters = FilterSettings.DEFAULT;
+    /** Optical sectioning: auto (on when the measured out-of-focus light is above the threshold), on, or off (the filters as given). */
+    public Sectioning sectioning = Sectioning.AUTO;
     public int estimationSlice = 0;
     public int estimationFrame = 0;
     public double background = -1;
@@ -56,6 +59,7 @@ public final class LagSimSettings {
         c.emissions = emissions;
         c.rawOrder = rawOrder;
         c.filters = filters;
+        c.sectioning = sectioning;
         c.estimationSlice = estimationSlice;
         c.estimationFrame = estimationFrame;
         c.background = background;
@@ -95,6 +99,7 @@ public final class LagSimSettings {
         s.estimationSlice = v.get("estimation_slice", 0, t -> (int) range(Integer.parseInt(t.trim()), 0, Integer.MAX_VALUE, "estimation slice"));
         s.estimationFrame = v.get("estimation_frame", 0, t -> (int) range(Integer.parseInt(t.trim()), 0, Integer.MAX_VALUE, "estimation frame"));
         s.background = v.get("background", -1.0, t -> range(Double.parseDouble(t), -1, 1e9, "background"));
+        s.sectioning = v.get("sectioning", s.sectioning, Sectioning::parse);
         s.inputFolder = v.get("input", "", t -> t);
         s.outputFolder = v.get("output", "", t -> t);
         // Filter values one at a time, so a bad one (or a bad combination) resets only itself.
@@ -189,6 +194,7 @@ public final class LagSimSettings {
         Prefs.set(P + "otf_attenuation", filters.attenuation());
         Prefs.set(P + "attenuation_strength", filters.attStrength());
         Prefs.set(P + "attenuation_fwhm", filters.attFwhm());
+        Prefs.set(P + "sectioning", sectioning.key());
         Prefs.set(P + "estimation_slice", estimationSlice);
         Prefs.set(P + "estimation_frame", estimationFrame);
         Prefs.set(P + "background", background);
@@ -236,12 +242,17 @@ public final class LagSimSettings {
      * @throws IllegalArgumentException when the emission list does not fit the channels
      */
     public ReconstructionRequest request(int channels, boolean adaptiveWiener) {
+        return request(channels, adaptiveWiener, sectioning);
+    }
+
+    /** The request with this sectioning choice (the Parameter chooser and SIM check use the filters as given: off). */
+    public ReconstructionRequest request(int channels, boolean adaptiveWiener, Sectioning sectioning) {
         List<Double> em = parseEmissions(emissions);
         if (em.size() != 1 && em.size() != channels)
             throw new IllegalArgumentException(String.format(Locale.ROOT,
                     "%d emission wavelength(s) given (%s) for %d channel(s): give one per channel, or one for all", em.size(), emissions, channels));
         List<Optics> optics = new ArrayList<>();
         for (int c = 0; c < channels; c++) optics.add(optics(em.get(Math.min(c, em.size() - 1))));
-        return new ReconstructionRequest(optics, lens, mode, filters, adaptiveWiener, estimationSlice, estimationFrame, background, 0);
+        return new ReconstructionRequest(optics, lens, mode, filters, adaptiveWiener, estimationSlice, estimationFrame, background, 0, sectioning);
     }
 }

@@ -69,7 +69,7 @@ public final class ParameterTest {
         LagSimSettings here = s.copy();
         here.estimationSlice = z;
         here.estimationFrame = t;
-        ReconstructionRequest req = here.request(l.channels(), false);
+        ReconstructionRequest req = here.request(l.channels(), false, org.lagsim.batch.Sectioning.OFF);
         SimFrame frame = src.frame(c - 1, z - 1, t - 1);
         String key = key(imp, src, req, c, z, t, frame);
         Kept kept;

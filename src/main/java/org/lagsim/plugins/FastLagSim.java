@@ -17,6 +17,7 @@ import org.lagsim.layout.FileNameConventions;
 import org.lagsim.layout.RawOrder;
 import org.lagsim.optics.Lens;
 import org.lagsim.optics.SlmMode;
+import org.lagsim.batch.Sectioning;
 import org.lagsim.recon.FilterSettings;
 
 import java.util.Arrays;
@@ -80,6 +81,8 @@ public final class FastLagSim implements PlugIn {
         s.mode = mode != null ? mode : SlmMode.SIM;
         s.rawOrder = RawOrder.DETECT;
         s.filters = FilterSettings.DEFAULT;
+        // Defaults that adapt to the data: optical sectioning when the measured out-of-focus light calls for it.
+        s.sectioning = Sectioning.AUTO;
         s.estimationSlice = 0;
         s.estimationFrame = 0;
         s.background = -1;

@@ -38,6 +38,7 @@ public final class LagSimDialog implements PlugIn {
             CommandDialog d = new CommandDialog(COMMAND);
             SettingsFields.addOptics(d, s, imp == null ? null : IjReconstruction.emissionsFromName(imp));
             SettingsFields.addFilters(d, s.filters);
+            SettingsFields.addSectioning(d, s);
             d.number("Estimation_slice (0 = sharpest)", s.estimationSlice, 0, "");
             d.number("Estimation_frame (0 = first)", s.estimationFrame, 0, "");
             d.checkbox("Widefield_fallback (show the widefield image when no pattern is found)", false);
@@ -51,6 +52,7 @@ public final class LagSimDialog implements PlugIn {
             if (!d.show()) return;
             SettingsFields.readOptics(d, s);
             s.filters = SettingsFields.readFilters(d);
+            s.sectioning = SettingsFields.readSectioning(d);
             s.estimationSlice = (int) d.nextNumber();
             s.estimationFrame = (int) d.nextNumber();
             boolean fallback = d.nextBoolean();

@@ -1,6 +1,7 @@
 package org.lagsim.plugins;
 
 import ij.Macro;
+import org.lagsim.batch.Sectioning;
 import org.lagsim.ij.CommandDialog;
 import org.lagsim.ij.LagSimSettings;
 import org.lagsim.layout.CameraLayout;
@@ -73,6 +74,24 @@ final class SettingsFields {
         d.number("Attenuation_strength", f.attStrength(), 4, "(0..1)");
         d.number("Attenuation_FWHM", f.attFwhm(), 2, "1/um");
     }
+
+    /**
+     * The optical-sectioning choice, after the filters. A macro that does not name it but names a
+     * filter scheme or OTF attenuation chose its filters itself: it gets off, so recorded macros keep
+     * their results; without either it gets auto, as the command line does.
+     */
+    static void addSectioning(CommandDialog d, LagSimSettings s) {
+        String options = Macro.getOptions();
+        String def = s.sectioning.key();
+        if (options != null || CommandDialog.isHeadless()) {
+            String o = options == null ? "" : " " + options.toLowerCase(java.util.Locale.ROOT);
+            def = o.contains(" filter=") || o.contains(" otf_attenuation") ? Sectioning.OFF.key() : Sectioning.AUTO.key();
+        }
+        d.choice("Sectioning (optical sectioning; auto = on when the out-of-focus light measured on the estimation frame is "
+                + Math.round(100 * org.lagsim.estimate.OutOfFocusLight.SECTIONING_THRESHOLD) + " % or more)", Sectioning.keys(), def);
+    }
+
+    static Sectioning readSectioning(CommandDialog d) { return Sectioning.parse(d.nextChoice()); }
 
     static FilterSettings readFilters(CommandDialog d) {
         FilterScheme scheme = FilterScheme.parse(d.nextChoice());

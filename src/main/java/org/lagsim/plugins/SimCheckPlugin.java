@@ -116,6 +116,7 @@ public final class SimCheckPlugin implements PlugIn {
             }
             IJ.log(String.format(Locale.ROOT, "%s: channel %d: %s%s", check.command, c.channel(), c.verdict().level().label(),
                     c.verdict().reasons().isEmpty() ? "" : " (" + String.join("; ", c.verdict().reasons()) + ")"));
+            for (String line : c.verdict().information()) IJ.log(check.command + ": channel " + c.channel() + ": " + line);
         }
         IjCheck.table(checks).show("SIM check");
     }
