@@ -190,6 +190,8 @@ public final class ReconstructionPlan {
 
     /** Below this {@link #attenuationOverlap} a run with OTF attenuation gets a warning (docs/filters.md: how it was chosen). */
     public static final double MIN_ATTENUATION_OVERLAP = 0.5;
+    /** Pattern frequency / cutoff where the overlap falls to 0.5 with the ideal OTF (0.86 Wiener out, 0.87 RL in), for the message. */
+    private static final double OVERLAP_PATTERN_LIMIT = 0.85;
 
     /**
      * The warning for OTF attenuation with a pattern that leaves the notched low frequencies to
@@ -198,17 +200,17 @@ public final class ReconstructionPlan {
     public static String attenuationWarning(Optics optics, IlluminationParameters params, FilterSettings filters) {
         double overlap = attenuationOverlap(optics, params, filters);
         if (!(overlap < MIN_ATTENUATION_OVERLAP)) return null;
-        double kMax = 0;
-        for (int a = 0; a < params.nAngles(); a++) kMax = Math.max(kMax, params.angle(a).kMagnitude() / optics.cutoffCyclesPerPx());
+        double k = 0;
+        for (int a = 0; a < params.nAngles(); a++) k += params.angle(a).kMagnitude() / optics.cutoffCyclesPerPx() / params.nAngles();
         return String.format(java.util.Locale.ROOT,
                 "OTF attenuation with the pattern at %.2fx the OTF cutoff: the shifted bands %s, so the notch cannot tell out-of-focus "
                         + "light from in-focus light and removes only about %.0f %% of the out-of-focus light at the lowest frequencies "
                         + "(the in-focus image is kept, at the noise of the weak shifted bands); for TIRF or thin samples reconstruct "
                         + "without attenuation; for thick samples use a pattern well inside the OTF (below about %.2fx the cutoff, "
                         + "e.g. the 60X water lens in optical-sectioning mode at 0.67x)",
-                kMax, kMax >= 1 ? "lie beyond the cutoff and do not overlap the notch" : String.format(java.util.Locale.ROOT,
+                k, overlap <= 0 ? "lie beyond the cutoff and do not overlap the notch" : String.format(java.util.Locale.ROOT,
                         "carry only %.0f %% of the notched low frequencies", 100 * overlap),
-                100 * overlap, 0.8);
+                100 * overlap, OVERLAP_PATTERN_LIMIT);
     }
 
     /**

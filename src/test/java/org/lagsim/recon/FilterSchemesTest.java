@@ -146,7 +146,7 @@ class FilterSchemesTest {
             assertTrue(on[0] < 0.2 && on[1] < 0.2, sc.label() + ": attenuation kept " + on[0] + " of the layer's flux and " + on[1] + " of its rms; at least 80 % should go");
             // In-focus structures are kept: the notch enters the Wiener denominator once (as a weight),
             // so the in-focus transfer stays flat and its error barely moves (measured 0.504 -> 0.504
-            // Wiener out, 0.407 -> 0.432 RL in + Wiener out), far below widefield's.
+            // Wiener out, 0.407 -> 0.433 RL in + Wiener out), far below widefield's.
             assertTrue(on[2] < 1.1 * off[2], sc.label() + ": in-focus error with attenuation " + on[2] + " vs " + off[2] + " without");
             assertTrue(on[2] < 0.7 * wfError, sc.label() + ": in-focus error with attenuation " + on[2] + " is close to widefield's " + wfError);
         }
