@@ -45,9 +45,12 @@ public final class ReconstructionPlan {
         this.hp = Spectra.paddedSize(height);
         this.w2 = 2 * wp;
         this.h2 = 2 * hp;
-        if (den == null) den = denominator();
-        if (filters.attenuation() && den0 == null) den0 = denominator(false);
         if (!filters.attenuation()) den0 = null;
+        if (den == null || filters.attenuation() && den0 == null) {
+            float[][] d = denominators();
+            den = d[0];
+            den0 = d[1];
+        }
         keptDenominator = new SoftReference<>(den);
         keptPlainDenominator = new SoftReference<>(den0);
         RichardsonLucy rlOut = null;
@@ -120,8 +123,12 @@ public final class ReconstructionPlan {
 
     private static double weightedOtf(Optics optics, FilterSettings filters, double fx, double fy, boolean notched, boolean shifted) {
         double o = dataOtf(optics, filters, fx, fy);
-        if (o == 0 || !notched) return o;
-        return o * notch(optics, filters, fx, fy);
+        return notched ? notched(optics, filters, fx, fy, o, shifted) : o;
+    }
+
+    /** The band transfer o at detection frequency (fx, fy) times the notch around the band's own origin (zero order or shifted). */
+    private static double notched(Optics optics, FilterSettings filters, double fx, double fy, double o, boolean shifted) {
+        return o == 0 ? 0 : o * notch(optics, filters, fx, fy);
     }
 
     /**
@@ -145,31 +152,43 @@ public final class ReconstructionPlan {
      * Sum over all bands of (weighted OTF) x (band OTF) at each 2x-grid frequency: the Wiener
      * denominator without w^2, with the notch when asked (the notch enters once, as a weight).
      */
-    float[] denominator() { return denominator(filters.attenuation()); }
+    float[] denominator() { return denominators()[0]; }
 
-    private float[] denominator(boolean notched) {
-        float[] den = new float[w2 * h2];
-        int nA = params.nAngles();
+    /** The denominator with the plan's band weights and, with attenuation, the one without the notch (else null), in one pass. */
+    private float[][] denominators() {
+        boolean att = filters.attenuation();
+        float[] den = new float[w2 * h2], den0 = att ? new float[w2 * h2] : null;
+        double[] sums = new double[2];
         for (int v = 0; v < h2; v++) {
             double gy = Fft2D.signedIndex(v, h2) / (double) hp;
             for (int u = 0; u < w2; u++) {
                 double gx = Fft2D.signedIndex(u, w2) / (double) wp;
-                den[v * w2 + u] = (float) bandSum(optics, filters, params, gx, gy, notched, nA);
+                bandSums(optics, filters, params, gx, gy, sums);
+                den[v * w2 + u] = (float) sums[0];
+                if (att) den0[v * w2 + u] = (float) sums[1];
             }
         }
-        return den;
+        return new float[][] {den, den0};
     }
 
-    /** Sum over the bands of weight x transfer at output frequency (gx, gy), zero order first. */
-    private static double bandSum(Optics optics, FilterSettings filters, IlluminationParameters params, double gx, double gy, boolean notched, int nA) {
-        double s = nA * weightedOtf(optics, filters, gx, gy, notched, false) * dataOtf(optics, filters, gx, gy);
+    /**
+     * Into sums: at output frequency (gx, gy), the sum over the bands of weight x transfer with the
+     * plan's weights (sums[0], zero order first) and without the notch (sums[1]).
+     */
+    private static void bandSums(Optics optics, FilterSettings filters, IlluminationParameters params, double gx, double gy, double[] sums) {
+        boolean att = filters.attenuation();
+        int nA = params.nAngles();
+        double d = dataOtf(optics, filters, gx, gy);
+        double s = nA * (att ? notched(optics, filters, gx, gy, d, false) : d) * d, s0 = nA * d * d;
         for (int a = 0; a < nA; a++) {
             AngleParameters ap = params.angle(a);
             double px = gx + ap.kx(), py = gy + ap.ky(), mx = gx - ap.kx(), my = gy - ap.ky();
-            s += weightedOtf(optics, filters, px, py, notched, true) * dataOtf(optics, filters, px, py)
-                    + weightedOtf(optics, filters, mx, my, notched, true) * dataOtf(optics, filters, mx, my);
+            double dp = dataOtf(optics, filters, px, py), dm = dataOtf(optics, filters, mx, my);
+            s += (att ? notched(optics, filters, px, py, dp, true) : dp) * dp + (att ? notched(optics, filters, mx, my, dm, true) : dm) * dm;
+            s0 += dp * dp + dm * dm;
         }
-        return s;
+        sums[0] = s;
+        sums[1] = s0;
     }
 
     /**
@@ -182,10 +201,11 @@ public final class ReconstructionPlan {
      */
     public static double attenuationOverlap(Optics optics, IlluminationParameters params, FilterSettings filters) {
         if (!filters.attenuation()) return Double.NaN;
-        int nA = params.nAngles();
-        double zero = nA * weightedOtf(optics, filters, 0, 0, true, false) * dataOtf(optics, filters, 0, 0);
-        double all = bandSum(optics, filters, params, 0, 0, true, nA);
-        return all > 0 ? (all - zero) / all : 0;
+        double d = dataOtf(optics, filters, 0, 0);
+        double zero = params.nAngles() * notched(optics, filters, 0, 0, d, false) * d;
+        double[] sums = new double[2];
+        bandSums(optics, filters, params, 0, 0, sums);
+        return sums[0] > 0 ? (sums[0] - zero) / sums[0] : 0;
     }
 
     /** Below this {@link #attenuationOverlap} a run with OTF attenuation gets a warning (docs/filters.md: how it was chosen). */
@@ -239,7 +259,10 @@ public final class ReconstructionPlan {
     }
 
     /** The output filter on the 2x grid (FFT order), for tests. */
-    float[] outputFilter() { return outputFilter(denominator(), filters.attenuation() ? denominator(false) : null); }
+    float[] outputFilter() {
+        float[][] d = denominators();
+        return outputFilter(d[0], d[1]);
+    }
 
     public int width() { return width; }
     public int height() { return height; }
