@@ -118,16 +118,22 @@ public final class ReconstructionPlan {
      * too, near their own origin, with the contrast of the defocused OTF at the pattern frequency.
      */
     double weightedOtf(double fx, double fy, boolean shifted) {
-        return weightedOtf(optics, filters, fx, fy, filters.attenuation(), shifted);
-    }
-
-    private static double weightedOtf(Optics optics, FilterSettings filters, double fx, double fy, boolean notched, boolean shifted) {
         double o = dataOtf(optics, filters, fx, fy);
-        return notched ? notched(optics, filters, fx, fy, o, shifted) : o;
+        if (!filters.attenuation()) return o;
+        return shifted ? shiftedWeight(optics, filters, fx, fy, o) : zeroOrderWeight(optics, filters, fx, fy, o);
     }
 
-    /** The band transfer o at detection frequency (fx, fy) times the notch around the band's own origin (zero order or shifted). */
-    private static double notched(Optics optics, FilterSettings filters, double fx, double fy, double o, boolean shifted) {
+    /** With attenuation, the zero order's weight at detection frequency (fx, fy) where its transfer is o: notched around 0. */
+    private static double zeroOrderWeight(Optics optics, FilterSettings filters, double fx, double fy, double o) {
+        return o == 0 ? 0 : o * notch(optics, filters, fx, fy);
+    }
+
+    /**
+     * With attenuation, a shifted band's weight at detection frequency (fx, fy) where its transfer
+     * is o: notched around the band's own origin, where a defocused layer's attenuated fringes put
+     * their light (ShiftedBandNotchTest).
+     */
+    private static double shiftedWeight(Optics optics, FilterSettings filters, double fx, double fy, double o) {
         return o == 0 ? 0 : o * notch(optics, filters, fx, fy);
     }
 
@@ -179,12 +185,12 @@ public final class ReconstructionPlan {
         boolean att = filters.attenuation();
         int nA = params.nAngles();
         double d = dataOtf(optics, filters, gx, gy);
-        double s = nA * (att ? notched(optics, filters, gx, gy, d, false) : d) * d, s0 = nA * d * d;
+        double s = nA * (att ? zeroOrderWeight(optics, filters, gx, gy, d) : d) * d, s0 = nA * d * d;
         for (int a = 0; a < nA; a++) {
             AngleParameters ap = params.angle(a);
             double px = gx + ap.kx(), py = gy + ap.ky(), mx = gx - ap.kx(), my = gy - ap.ky();
             double dp = dataOtf(optics, filters, px, py), dm = dataOtf(optics, filters, mx, my);
-            s += (att ? notched(optics, filters, px, py, dp, true) : dp) * dp + (att ? notched(optics, filters, mx, my, dm, true) : dm) * dm;
+            s += (att ? shiftedWeight(optics, filters, px, py, dp) : dp) * dp + (att ? shiftedWeight(optics, filters, mx, my, dm) : dm) * dm;
             s0 += dp * dp + dm * dm;
         }
         sums[0] = s;
@@ -202,7 +208,7 @@ public final class ReconstructionPlan {
     public static double attenuationOverlap(Optics optics, IlluminationParameters params, FilterSettings filters) {
         if (!filters.attenuation()) return Double.NaN;
         double d = dataOtf(optics, filters, 0, 0);
-        double zero = params.nAngles() * notched(optics, filters, 0, 0, d, false) * d;
+        double zero = params.nAngles() * zeroOrderWeight(optics, filters, 0, 0, d) * d;
         double[] sums = new double[2];
         bandSums(optics, filters, params, 0, 0, sums);
         return sums[0] > 0 ? (sums[0] - zero) / sums[0] : 0;
