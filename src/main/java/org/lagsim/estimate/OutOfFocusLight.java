@@ -51,17 +51,28 @@ public final class OutOfFocusLight {
     private static final int MAX_FIELD = 512;
 
     private final double fraction;
+    private final double fluxFraction;
     private final double[] perAngle;
     private final String reason;
 
-    private OutOfFocusLight(double fraction, double[] perAngle, String reason) {
+    private OutOfFocusLight(double fraction, double fluxFraction, double[] perAngle, String reason) {
         this.fraction = fraction;
+        this.fluxFraction = fluxFraction;
         this.perAngle = perAngle;
         this.reason = reason;
     }
 
-    /** The mean over the angles of F (0..1, may be slightly outside with noise); NaN when not measurable. */
+    /**
+     * The out-of-focus light above its floor, mean over the angles (0..1; NaN when not measurable):
+     * what the decision uses. It does not depend on the camera offset.
+     */
     public double fraction() { return fraction; }
+
+    /**
+     * The unmodulated share of all the light over the background given, mean over the angles: right
+     * when the camera offset is known (a wrong offset counts as unmodulated light, or as missing light).
+     */
+    public double fluxFraction() { return fluxFraction; }
 
     /** F of one angle, NaN when not measurable for it. */
     public double fraction(int angle) { return perAngle[angle]; }
@@ -92,7 +103,7 @@ public final class OutOfFocusLight {
         if (params.nAngles() != nA) throw new IllegalArgumentException("the parameters have " + params.nAngles() + " angles, the frame " + nA);
         double[] f = new double[nA];
         String why = null;
-        double sum = 0;
+        double sum = 0, fluxSum = 0;
         int n = 0;
         for (int a = 0; a < nA; a++) {
             AngleParameters ap = params.angle(a);
@@ -103,18 +114,27 @@ public final class OutOfFocusLight {
                         ap.kMagnitude() / optics.cutoffCyclesPerPx(), MIN_TRANSFER);
                 continue;
             }
-            f[a] = angleFraction(frame, optics, background, ap, a, hk);
-            if (Double.isNaN(f[a])) {
+            double[] r = angleFraction(frame, optics, background, ap, a, hk);
+            if (r == null || Double.isNaN(r[0])) {
+                f[a] = Double.NaN;
                 why = "the bands hold no in-focus signal above the noise";
                 continue;
             }
+            f[a] = r[0];
             sum += f[a];
+            fluxSum += r[1];
             n++;
         }
-        return n == 0 ? new OutOfFocusLight(Double.NaN, f, why) : new OutOfFocusLight(sum / n, f, null);
+        return n == 0 ? new OutOfFocusLight(Double.NaN, Double.NaN, f, why) : new OutOfFocusLight(sum / n, fluxSum / n, f, null);
     }
 
-    private static double angleFraction(SimFrame frame, Optics optics, double background, AngleParameters ap, int a, double hk) {
+    /** Gaussian low-pass of the zero order before its floor is taken, in units of the cutoff: exp(-(q / q0)^2), cut at 2 q0. */
+    static final double HAZE_LOWPASS = 0.15;
+    /** Percentile of the low-passed zero order taken as its floor (a uniform haze cannot be told from the camera offset). */
+    static final double FLOOR_PERCENTILE = 0.01;
+
+    /** {above-floor fraction, flux fraction} of one angle; NaN when the bands hold no signal. */
+    private static double[] angleFraction(SimFrame frame, Optics optics, double background, AngleParameters ap, int a, double hk) {
         int cw = Math.min(frame.width(), MAX_FIELD), ch = Math.min(frame.height(), MAX_FIELD);
         int x0 = (frame.width() - cw) / 2, y0 = (frame.height() - ch) / 2;
         int nx = Fft2D.smoothSize(cw), ny = Fft2D.smoothSize(ch);
@@ -173,10 +193,86 @@ public final class OutOfFocusLight {
             }
         }
         if (nNoise >= 64) den -= noiseDen * noise / nNoise;
-        if (!(den > 0)) return Double.NaN;
-        double c = Math.hypot(nr, ni) / den;
+        if (!(den > 0)) return null;
+        double cr = nr / den, ci = ni / den;   // complex m/2 e^{i phase}: +1 band = c x zero order, for in-focus light
+        double cm = Math.hypot(cr, ci);
         double a0 = zero[0], s0 = Math.hypot(plus[0], plus[1]);
-        if (!(c > 0) || !(a0 > 0)) return Double.NaN;
-        return 1 - s0 / (c * hk * a0);
+        if (!(cm > 0) || !(a0 > 0)) return null;
+        double flux = 1 - s0 / (cm * hk * a0);
+        // The floor: a low percentile of the low-passed zero order over the window's flat interior.
+        // The camera offset and a uniform haze sit in it alike, so what lies above it does not depend on the offset.
+        double q0 = HAZE_LOWPASS * fc;
+        float[] tz = new float[2 * nx * ny];
+        for (int v = 0; v < ny; v++) {
+            double fy = Spectra.frequency(v, ny);
+            for (int u = 0; u < nx; u++) {
+                double fx = Spectra.frequency(u, nx), f2 = (fx * fx + fy * fy) / (q0 * q0);
+                if (f2 > 4) continue;
+                double g = Math.exp(-f2);
+                int i = 2 * (v * nx + u);
+                tz[i] = (float) (g * zero[i]);
+                tz[i + 1] = (float) (g * zero[i + 1]);
+            }
+        }
+        fft.inverse(tz);
+        float[] low = new float[cw * ch];
+        for (int y = 0; y < ch; y++) for (int x = 0; x < cw; x++) low[y * cw + x] = tz[2 * (y * nx + x)];
+        double floor = floor(low, win), winSum = 0;
+        for (float w : win) winSum += w;
+        double above = a0 - floor * winSum;
+        if (!(above > 0)) return null;
+        return new double[] {1 - s0 / (cm * hk * above), flux};
+    }
+
+    /** The {@link #FLOOR_PERCENTILE} percentile of a windowed image over the window's flat interior. */
+    static double floor(float[] img, float[] win) {
+        int n = 0;
+        for (float w : win) if (w >= 0.999f) n++;
+        float[] u = new float[n];
+        int j = 0;
+        for (int i = 0; i < win.length; i++) if (win[i] >= 0.999f) u[j++] = img[i];
+        java.util.Arrays.sort(u);
+        return n == 0 ? 0 : u[(int) (FLOOR_PERCENTILE * (n - 1))];
+    }
+
+    /**
+     * The simulated counterpart of {@link #fraction()} for known images (noise-free, the simulator's
+     * truth): the out-of-focus light of one raw plane and all of its light, cropped and windowed as the
+     * measurement does; (out-of-focus light - floor x area) / (all light - floor x area) with the floor
+     * taken from the low-passed image of all the light.
+     */
+    public static double aboveFloorOf(float[] outOfFocus, float[] all, int width, int height, Optics optics) {
+        int cw = Math.min(width, MAX_FIELD), ch = Math.min(height, MAX_FIELD);
+        int x0 = (width - cw) / 2, y0 = (height - ch) / 2;
+        int nx = Fft2D.smoothSize(cw), ny = Fft2D.smoothSize(ch);
+        float[] win = Spectra.edgeWindow(cw, ch);
+        double q0 = HAZE_LOWPASS * optics.cutoffCyclesPerPx();
+        Fft2D fft = Fft2D.of(nx, ny);
+        float[] c = new float[2 * nx * ny];
+        double sumOof = 0, sumAll = 0, winSum = 0;
+        for (int y = 0; y < ch; y++)
+            for (int x = 0; x < cw; x++) {
+                int src = (y + y0) * width + x + x0;
+                float w = win[y * cw + x];
+                c[2 * (y * nx + x)] = all[src] * w;
+                sumOof += outOfFocus[src] * w;
+                sumAll += all[src] * w;
+                winSum += w;
+            }
+        fft.forward(c);
+        for (int v = 0; v < ny; v++) {
+            double fy = Spectra.frequency(v, ny);
+            for (int u = 0; u < nx; u++) {
+                double fx = Spectra.frequency(u, nx), f2 = (fx * fx + fy * fy) / (q0 * q0);
+                float g = f2 > 4 ? 0 : (float) Math.exp(-f2);
+                c[2 * (v * nx + u)] *= g;
+                c[2 * (v * nx + u) + 1] *= g;
+            }
+        }
+        fft.inverse(c);
+        float[] low = new float[cw * ch];
+        for (int y = 0; y < ch; y++) for (int x = 0; x < cw; x++) low[y * cw + x] = c[2 * (y * nx + x)];
+        double floor = floor(low, win);
+        return (sumOof - floor * winSum) / (sumAll - floor * winSum);
     }
 }

@@ -40,7 +40,7 @@ public final class OutOfFocusCalibration {
         double[] strengths = {0.3, 1, 3};
         List<double[]> rows = new ArrayList<>();   // lens, depth, strength, seed, size, photons, simulated, given, estimated
         int caseNo = 0;
-        System.out.println("lens,defocus_um,strength,seed,size,photons,sample,simulated,measured_true_offset,measured_estimated_offset,estimated_offset_adu");
+        System.out.println("lens,defocus_um,strength,seed,size,photons,sample,simulated_flux_fraction,measured_flux_fraction_true_offset,simulated_above_floor,measured_above_floor,estimated_offset_adu");
         for (int li = 0; li < lenses.length; li++) {
             for (long seed = 1; seed <= 3; seed++) {
                 List<double[]> cases = new ArrayList<>();
@@ -61,14 +61,16 @@ public final class OutOfFocusCalibration {
                     double given = Double.NaN, estimated = Double.NaN, bg = Background.estimate(f);
                     try {
                         IlluminationParameters p = IlluminationEstimator.estimate(f, st.optics(), bg, EstimationSettings.DEFAULT);
-                        given = OutOfFocusLight.measure(f, st.optics(), st.cameraOffset(), p).fraction();
-                        estimated = OutOfFocusLight.measure(f, st.optics(), bg, p).fraction();
+                        OutOfFocusLight m = OutOfFocusLight.measure(f, st.optics(), bg, p);
+                        given = OutOfFocusLight.measure(f, st.optics(), st.cameraOffset(), p).fluxFraction();
+                        estimated = m.fraction();
                     } catch (NoPatternFoundException e) {
                         System.out.println("# no pattern found: " + e.getMessage());
                     }
-                    rows.add(new double[] {li, c[0], c[1], seed, size, photons, st.outOfFocusFraction(), given, estimated});
-                    System.out.printf(Locale.ROOT, "%s,%s,%.1f,%d,%d,%.0f,%s,%.4f,%.4f,%.4f,%.1f%n", lenses[li], Double.isInfinite(c[0]) ? "far" : String.valueOf(c[0]),
-                            c[1], seed, size, photons, sample.name().toLowerCase(Locale.ROOT), st.outOfFocusFraction(), given, estimated, bg);
+                    double simFloor = simulatedAboveFloor(st);
+                    rows.add(new double[] {li, c[0], c[1], seed, size, photons, st.outOfFocusFraction(), given, estimated, simFloor});
+                    System.out.printf(Locale.ROOT, "%s,%s,%.1f,%d,%d,%.0f,%s,%.4f,%.4f,%.4f,%.4f,%.1f%n", lenses[li], Double.isInfinite(c[0]) ? "far" : String.valueOf(c[0]),
+                            c[1], seed, size, photons, sample.name().toLowerCase(Locale.ROOT), st.outOfFocusFraction(), given, simFloor, estimated, bg);
                 }
             }
         }
@@ -93,13 +95,13 @@ public final class OutOfFocusCalibration {
             double bg = Background.estimate(f), given = Double.NaN, estimated = Double.NaN;
             try {
                 IlluminationParameters p = IlluminationEstimator.estimate(f, st.optics(), bg, EstimationSettings.DEFAULT);
-                given = OutOfFocusLight.measure(f, st.optics(), st.cameraOffset(), p).fraction();
+                given = OutOfFocusLight.measure(f, st.optics(), st.cameraOffset(), p).fluxFraction();
                 estimated = OutOfFocusLight.measure(f, st.optics(), bg, p).fraction();
             } catch (NoPatternFoundException e) {
                 System.out.println("# no pattern found: " + e.getMessage());
             }
-            rows.add(new double[] {li, 0, 0, 5000 + i, st.width(), st.settings().peakPhotons(), 0, given, estimated});
-            System.out.printf(Locale.ROOT, "%s,thin-imperfect-%d,0,%d,%d,%.0f,%s,0,%.4f,%.4f,%.1f%n", lenses[li], i % 8, 5000 + i, st.width(),
+            rows.add(new double[] {li, 0, 0, 5000 + i, st.width(), st.settings().peakPhotons(), 0, given, estimated, 0});
+            System.out.printf(Locale.ROOT, "%s,thin-imperfect-%d,0,%d,%d,%.0f,%s,0,%.4f,0,%.4f,%.1f%n", lenses[li], i % 8, 5000 + i, st.width(),
                     st.settings().peakPhotons(), st.settings().sample().name().toLowerCase(Locale.ROOT), given, estimated, bg);
         }
         real();
@@ -118,6 +120,13 @@ public final class OutOfFocusCalibration {
         System.out.printf(Locale.ROOT, "# real bsim-mito-cristae: out-of-focus fraction %.4f over the given offset 100 ADU, %.4f over the estimated %.1f ADU%n",
                 OutOfFocusLight.measure(frame, o, 100, p).fraction(), OutOfFocusLight.measure(frame, o, Background.estimate(frame), p).fraction(),
                 Background.estimate(frame));
+    }
+
+    /** The simulated counterpart of the measured fraction: the noise-free out-of-focus light above its floor. */
+    static double simulatedAboveFloor(SimulatedStack st) {
+        float[] haze = st.outOfFocusRaw(), all = st.inFocusWidefieldRaw();
+        for (int i = 0; i < all.length; i++) all[i] += haze[i];
+        return OutOfFocusLight.aboveFloorOf(haze, all, st.width(), st.height(), st.optics());
     }
 
     static SimulationSettings.Builder preset(String lens) {
