@@ -11,8 +11,8 @@ import java.util.Locale;
  * attenuation, the given attenuation strength and FWHM), or auto: on when the measured out-of-focus
  * light ({@link OutOfFocusLight}) is at least {@link OutOfFocusLight#SECTIONING_THRESHOLD}, off when it is below or cannot be
  * measured (TIRF-SIM). The threshold comes from the calibration in docs/filters.md ("Measuring
- * out-of-focus light"): thin samples read at most 0.01 (over seeds, sizes, objects, photons, both
- * lenses, the camera offset estimated from the data), layers of 1x or more 1-5 um from focus at least 0.06.
+ * out-of-focus light"): the 54 thin samples there (seeds, sizes, objects, photons, instrument faults,
+ * both lenses) read at most 0.042.
  */
 public enum Sectioning {
     OFF("off"), ON("on"), AUTO("auto");

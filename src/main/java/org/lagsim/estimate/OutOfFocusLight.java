@@ -47,7 +47,7 @@ public final class OutOfFocusLight {
      * Fraction from which automatic optical sectioning turns on (the command line's and Fast LAG
      * SIM's --sectioning auto), chosen from the calibration in docs/filters.md.
      */
-    public static final double SECTIONING_THRESHOLD = 0.04;
+    public static final double SECTIONING_THRESHOLD = 0.05;
     private static final int MAX_FIELD = 512;
 
     private final double fraction;

@@ -158,10 +158,10 @@ public final class QualityReport {
         if (outOfFocus != null) {
             s.append("  ").append(outOfFocus.describe());
             if (outOfFocus.measurable()) {
-                s.append(" of the light is not modulated as in-focus light is (per angle");
+                s.append(" of the light above its floor is not modulated as in-focus light is (per angle");
                 for (int i = 0; i < outOfFocus.nAngles(); i++)
-                    s.append(String.format(Locale.ROOT, "%s %.0f %%", i == 0 ? "" : ",", 100 * outOfFocus.fraction(i)));
-                s.append(')');
+                    s.append(String.format(Locale.ROOT, "%s %.0f %%", i == 0 ? "" : ",", 100 * Math.max(0, outOfFocus.fraction(i))));
+                s.append(String.format(Locale.ROOT, "); of all the light over the background: %.0f %%", 100 * Math.max(0, outOfFocus.fluxFraction())));
             }
             s.append('\n');
         }

@@ -41,7 +41,7 @@ class SectioningCliTest {
         MainTest.Result r = reconstruct(thick, "auto.tif");
         assertEquals(0, r.code(), r.err());
         assertTrue(r.out().contains("optical sectioning on (RL in + Wiener out, attenuation 0.995 / 1.2 1/um)"), r.out());
-        assertTrue(r.out().matches("(?s).*out-of-focus light \\d+ % of the light is not modulated.*"), r.out());
+        assertTrue(r.out().matches("(?s).*out-of-focus light \\d+ % of the light above its floor is not modulated.*"), r.out());
         MainTest.Result chose = reconstruct(thick, "wiener.tif", "--filter", "wiener");
         assertEquals(0, chose.code(), chose.err());
         assertTrue(chose.out().contains("optical sectioning as chosen (Wiener out, no OTF attenuation)"), chose.out());
