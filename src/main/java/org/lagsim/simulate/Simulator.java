@@ -310,16 +310,21 @@ public final class Simulator {
          * with the OTF and averages s x s fine samples per camera pixel; returns real and imaginary parts.
          */
         double[][] blurAndBin(float[] fine, double kx, double ky) {
-            float[] c = modulate(fine, fw, fh, kx, ky);
+            float[] c = blur(modulate(fine, fw, fh, kx, ky), otf);
             boolean modulated = kx != 0 || ky != 0;
+            return new double[][] {bin(c, 0), modulated ? bin(c, 1) : null};
+        }
+
+        /** The padded complex grid c (in place) convolved with the PSF whose transfer function is given. */
+        float[] blur(float[] c, float[] transfer) {
             Fft2D fft = Fft2D.of(pw, ph);
             fft.forward(c);
-            for (int i = 0; i < otf.length; i++) {
-                c[2 * i] *= otf[i];
-                c[2 * i + 1] *= otf[i];
+            for (int i = 0; i < transfer.length; i++) {
+                c[2 * i] *= transfer[i];
+                c[2 * i + 1] *= transfer[i];
             }
             fft.inverse(c);
-            return new double[][] {bin(c, 0), modulated ? bin(c, 1) : null};
+            return c;
         }
 
         /** fine(x) e^{2 pi i k.x} on the padded complex grid, fine being nx x ny samples from the grid's origin. */
@@ -371,14 +376,7 @@ public final class Simulator {
             float[][] image = new float[1][];
             IntStream.range(0, 1 + nA).parallel().forEach(job -> {
                 double kx = job == 0 ? 0 : params.angle(job - 1).kx(), ky = job == 0 ? 0 : params.angle(job - 1).ky();
-                float[] c = modulate(fine, pw, ph, kx, ky);
-                Fft2D fft = Fft2D.of(pw, ph);
-                fft.forward(c);
-                for (int i = 0; i < lotf.length; i++) {
-                    c[2 * i] *= lotf[i];
-                    c[2 * i + 1] *= lotf[i];
-                }
-                fft.inverse(c);
+                float[] c = blur(modulate(fine, pw, ph, kx, ky), lotf);
                 if (job == 0) {
                     parts[0] = bin(c, 0);
                     image[0] = c;

@@ -161,21 +161,21 @@ public final class OutOfFocusCalibration {
 
     private static void plot(List<double[]> rows, Path dir) throws Exception {
         PlotData d = new PlotData("out-of-focus-calibration", "Out-of-focus light: measured against simulated",
-                "simulated out-of-focus fraction", "measured fraction", false);
+                "simulated (share of all light, or above the floor)", "measured", false);
         int[] colours = {0x1f77b4, 0xd62728};
-        String[] names = {"60X water", "100X SIM mode"};
+        String[] names = {"60X", "100X SIM"};
         for (int li = 0; li < 2; li++) {
             for (int which = 0; which < 2; which++) {
                 List<double[]> pts = new ArrayList<>();
-                for (double[] r : rows) if (r[0] == li && !Double.isNaN(r[7 + which])) pts.add(new double[] {r[6], r[7 + which]});
+                for (double[] r : rows) if (r[0] == li && !Double.isNaN(r[7 + which])) pts.add(new double[] {which == 0 ? r[6] : r[9], r[7 + which]});
                 double[] x = new double[pts.size()], y = new double[pts.size()];
                 for (int i = 0; i < x.length; i++) { x[i] = pts.get(i)[0]; y[i] = pts.get(i)[1]; }
                 int rgb = which == 0 ? colours[li] : (colours[li] & 0xfefefe) >> 1 | 0x808080;
-                d.points(names[li] + (which == 0 ? ", camera offset given" : ", offset estimated from the data"), x, y, rgb);
+                d.points(names[li] + (which == 0 ? ": share, offset known" : ": above floor"), x, y, rgb);
             }
         }
-        d.line("measured = simulated", new double[] {0, 0.8}, new double[] {0, 0.8}, 0x000000);
-        d.line(String.format(Locale.ROOT, "auto threshold %.2f", org.lagsim.estimate.OutOfFocusLight.SECTIONING_THRESHOLD), new double[] {0, 0.8},
+        d.line("equal", new double[] {0, 0.8}, new double[] {0, 0.8}, 0x000000);
+        d.line(String.format(Locale.ROOT, "threshold %.2f", org.lagsim.estimate.OutOfFocusLight.SECTIONING_THRESHOLD), new double[] {0, 0.8},
                 new double[] {org.lagsim.estimate.OutOfFocusLight.SECTIONING_THRESHOLD, org.lagsim.estimate.OutOfFocusLight.SECTIONING_THRESHOLD}, 0x2ca02c);
         Picture p = d.render(720, 480);
         Files.createDirectories(dir);
