@@ -9,6 +9,7 @@ import org.lagsim.batch.Cancellation;
 import org.lagsim.batch.ProgressListener;
 import org.lagsim.batch.ReconstructionRequest;
 import org.lagsim.batch.StackReconstruction;
+import org.lagsim.estimate.OutOfFocusLight;
 import org.lagsim.estimate.QualityReport;
 import org.lagsim.layout.FileNameConventions;
 import org.lagsim.layout.RawLayout;
@@ -283,6 +284,9 @@ public final class IjReconstruction {
                 angles.add(m);
             }
             ch.put("angles", angles);
+            OutOfFocusLight oof = e.report.outOfFocus();
+            ch.put("out_of_focus_fraction", oof == null || !oof.measurable() ? null : oof.fraction());
+            ch.put("optical_sectioning", e.sectioning);
             ch.put("warnings", e.report.warnings());
             channels.add(ch);
         }
