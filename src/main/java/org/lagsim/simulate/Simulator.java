@@ -284,23 +284,9 @@ public final class Simulator {
                 }
             });
             double[] wf = parts[0];
-            double[][] planes = new double[3 * nA][];
+            double[][] planes = phasePlanes(parts, onlyAngle);
             double max = 0;
-            for (int a = 0; a < nA; a++) {
-                if (onlyAngle >= 0 && a != onlyAngle) continue;
-                AngleParameters ap = params.angle(a);
-                double[] re = parts[2 * a + 1], im = parts[2 * a + 2];
-                double m = s.patterned() ? ap.modulation() : 0;
-                for (int n = 0; n < 3; n++) {
-                    double c = m * Math.cos(ap.phase(n)), sn = m * Math.sin(ap.phase(n));
-                    double[] p = new double[w * h];
-                    for (int i = 0; i < p.length; i++) {
-                        p[i] = wf[i] + c * re[i] - sn * im[i];
-                        if (p[i] > max) max = p[i];
-                    }
-                    planes[3 * a + n] = p;
-                }
-            }
+            for (double[] p : planes) if (p != null) for (double v : p) if (v > max) max = v;
             if (!(max > 0)) throw new IllegalArgumentException("the simulated field is empty: raise the bead or filament density");
             return new Formed(planes, wf, max);
         }
@@ -386,8 +372,27 @@ public final class Simulator {
                 }
             });
             double[] wf = parts[0];
+            double[][] planes = phasePlanes(parts, -1);
+            float[] img = image[0];
+            float[] out2x = new float[4 * w * h];
+            for (int i = 0; i < 2 * h; i++) {
+                double fi = ss * (i / 2.0 + 0.5) - 0.5;
+                for (int j = 0; j < 2 * w; j++) out2x[i * 2 * w + j] = (float) bilinear(img, ss * (j / 2.0 + 0.5) - 0.5, fi);
+            }
+            return new Layer(strength, planes, wf, out2x);
+        }
+
+        /**
+         * Every phase of every angle (or with onlyAngle >= 0 only that angle's) from the unmodulated
+         * image parts[0] and each angle's complex-modulated image (parts[2a + 1], parts[2a + 2]):
+         * wf + m (cos(phase) re - sin(phase) im).
+         */
+        double[][] phasePlanes(double[][] parts, int onlyAngle) {
+            int nA = params.nAngles();
+            double[] wf = parts[0];
             double[][] planes = new double[3 * nA][];
             for (int a = 0; a < nA; a++) {
+                if (onlyAngle >= 0 && a != onlyAngle) continue;
                 AngleParameters ap = params.angle(a);
                 double[] re = parts[2 * a + 1], im = parts[2 * a + 2];
                 double m = s.patterned() ? ap.modulation() : 0;
@@ -398,13 +403,7 @@ public final class Simulator {
                     planes[3 * a + n] = p;
                 }
             }
-            float[] img = image[0];
-            float[] out2x = new float[4 * w * h];
-            for (int i = 0; i < 2 * h; i++) {
-                double fi = ss * (i / 2.0 + 0.5) - 0.5;
-                for (int j = 0; j < 2 * w; j++) out2x[i * 2 * w + j] = (float) bilinear(img, ss * (j / 2.0 + 0.5) - 0.5, fi);
-            }
-            return new Layer(strength, planes, wf, out2x);
+            return planes;
         }
 
         /** Camera integration: mean of the s x s fine samples of each raw pixel (part 0 real, 1 imaginary). */
