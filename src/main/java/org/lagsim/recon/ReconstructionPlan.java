@@ -32,8 +32,10 @@ public final class ReconstructionPlan {
     private final FramePath path;
     /** Kept while memory allows, for {@link #withFilters}: the costliest table of a plan. */
     private final SoftReference<float[]> keptDenominator;
+    /** Kept likewise: the band OTFs on the raw grid, which depend on the same things as the denominator. */
+    private final SoftReference<float[][]> keptBandOtf;
 
-    private ReconstructionPlan(int width, int height, Optics optics, IlluminationParameters params, FilterSettings filters, float[] den) {
+    private ReconstructionPlan(int width, int height, Optics optics, IlluminationParameters params, FilterSettings filters, float[] den, float[][] bandOtf) {
         this.width = width;
         this.height = height;
         this.optics = optics;
@@ -61,7 +63,9 @@ public final class ReconstructionPlan {
                     otf[v * wp + u] = (float) optics.otf(Spectra.frequency(u, wp), Spectra.frequency(v, hp));
             rlIn = new RichardsonLucy(wp, hp, otf);
         }
-        path = new FramePath(this, outputFilter(den), rlIn, rlOut);
+        if (bandOtf == null) bandOtf = new float[params.nAngles() + 1][];
+        path = new FramePath(this, outputFilter(den), rlIn, rlOut, bandOtf);
+        keptBandOtf = new SoftReference<>(bandOtf);
     }
 
     /** Wiener: A / (den + w^2), scaled to unit transfer at zero frequency; RL out: 1 / den(0). */
@@ -78,13 +82,22 @@ public final class ReconstructionPlan {
         // Unit transfer at zero frequency, den/(den + w^2) = 1 there: the output's intensity units
         // (those of one raw image) then do not depend on the Wiener parameter.
         double unit = (den[0] + w2p) / den[0];
-        for (int v = 0; v < h2; v++) {
-            double gy = Fft2D.signedIndex(v, h2) / (double) hp;
-            for (int u = 0; u < w2; u++) {
-                double gx = Fft2D.signedIndex(u, w2) / (double) wp;
+        // The apodisation depends on |gx| and |gy| only: one quadrant of powers serves all four.
+        int qw = w2 / 2 + 1, qh = h2 / 2 + 1;
+        double[] apo = new double[qw * qh];
+        for (int sv = 0; sv < qh; sv++) {
+            double gy = sv / (double) hp;
+            for (int su = 0; su < qw; su++) {
+                double gx = su / (double) wp;
                 double r = Math.sqrt(gx * gx + gy * gy) / apoRadius;
-                double apo = r >= 1 ? 0 : Math.pow(1 - r, exponent);
-                outputFilter[v * w2 + u] = (float) (unit * apo / (den[v * w2 + u] + w2p));
+                apo[sv * qw + su] = r >= 1 ? 0 : Math.pow(1 - r, exponent);
+            }
+        }
+        for (int v = 0; v < h2; v++) {
+            int qv = Math.abs(Fft2D.signedIndex(v, h2)) * qw;
+            for (int u = 0; u < w2; u++) {
+                double a = apo[qv + Math.abs(Fft2D.signedIndex(u, w2))];
+                outputFilter[v * w2 + u] = a == 0 ? 0f : (float) (unit * a / (den[v * w2 + u] + w2p));
             }
         }
         return outputFilter;
@@ -95,9 +108,22 @@ public final class ReconstructionPlan {
      * the optical-sectioning notch around the band's own origin when OTF attenuation is on.
      */
     double weightedOtf(double fx, double fy) {
-        double o = dataOtf(fx, fy);
+        double o = bandWeight(fx, fy);
         if (o == 0 || !filters.attenuation()) return o;
         return o * notch(fx, fy);
+    }
+
+    /**
+     * A band's weight before the notch: its transfer function for the Wiener stage, the plain
+     * detection OTF for RL out. RL out needs a combined image whose point-spread function is
+     * (nearly) non-negative: weighting with the plain OTF keeps it so (the PSF's negative part is
+     * 0.2-1.3 % of the positive part), while weighting RL in's bands with RL's linearised transfer
+     * gave a flat-topped OTF with a steep edge whose PSF rings (negative part 21-29 %); the blurred
+     * estimate then went to zero beside bright structures, d / (H conv e) hit the floor, and RL in
+     * + RL out grew by 100x per step.
+     */
+    private double bandWeight(double fx, double fy) {
+        return filters.scheme().rlOut() ? optics.otf(fx, fy) : dataOtf(fx, fy);
     }
 
     /**
@@ -148,13 +174,13 @@ public final class ReconstructionPlan {
     public static ReconstructionPlan create(int width, int height, Optics optics, IlluminationParameters params, FilterSettings filters) {
         if (width < 64 || height < 64)
             throw new IllegalArgumentException("field is " + width + "x" + height + " px; SIM needs at least 64x64 px");
-        return new ReconstructionPlan(width, height, optics, params, filters, null);
+        return new ReconstructionPlan(width, height, optics, params, filters, null, null);
     }
 
     /**
      * A plan for other filter settings on the same field, optics and parameters. The Wiener
-     * denominator depends on the band weights only (attenuation, RL in), not on the Wiener
-     * parameter, the apodisation or RL out, so a change of those alone reuses it: the Parameter
+     * denominator depends on the band weights only (attenuation, RL in, and after RL in also RL
+     * out), not on the Wiener parameter or the apodisation, so a change of those alone reuses it: the Parameter
      * chooser's usual test then costs a fraction of a new plan.
      */
     public ReconstructionPlan withFilters(FilterSettings f) {
@@ -162,8 +188,10 @@ public final class ReconstructionPlan {
         boolean sameWeights = f.attenuation() == filters.attenuation()
                 && (!f.attenuation() || f.attStrength() == filters.attStrength() && f.attFwhm() == filters.attFwhm())
                 && f.scheme().rlIn() == filters.scheme().rlIn()
-                && (!f.scheme().rlIn() || f.rlSteps() == filters.rlSteps());
-        return new ReconstructionPlan(width, height, optics, params, f, sameWeights ? keptDenominator.get() : null);
+                && (!f.scheme().rlIn() || f.rlSteps() == filters.rlSteps() && f.scheme().rlOut() == filters.scheme().rlOut());
+        float[] den = sameWeights ? keptDenominator.get() : null;
+        float[][] bandOtf = den != null ? keptBandOtf.get() : null;
+        return new ReconstructionPlan(width, height, optics, params, f, den, bandOtf);
     }
 
     /** The output filter on the 2x grid (FFT order), for tests. */
