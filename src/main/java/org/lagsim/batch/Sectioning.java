@@ -1,5 +1,8 @@
 package org.lagsim.batch;
 
+import org.lagsim.model.IlluminationParameters;
+import org.lagsim.optics.Optics;
+import org.lagsim.recon.ReconstructionPlan;
 import org.lagsim.estimate.OutOfFocusLight;
 import org.lagsim.recon.FilterScheme;
 import org.lagsim.recon.FilterSettings;
@@ -56,14 +59,31 @@ public enum Sectioning {
      * Applies this choice to base with the measurement (which may be null when it was not made).
      * Off returns base itself, so a run with sectioning off is the run without this step.
      */
-    public Decision decide(FilterSettings base, OutOfFocusLight measured) {
+    public Decision decide(FilterSettings base, OutOfFocusLight measured) { return decide(base, measured, null, null); }
+
+    /**
+     * As {@link #decide(FilterSettings, OutOfFocusLight)}; with the optics and the pattern, auto also
+     * stays off when OTF attenuation could not remove the light it measured: a pattern near the
+     * cutoff leaves the notched low frequencies to shifted bands too weak to supply them
+     * ({@link ReconstructionPlan#attenuationOverlap} below {@link ReconstructionPlan#MIN_ATTENUATION_OVERLAP}),
+     * and sectioning would then cost RL in's noise for little haze removed.
+     */
+    public Decision decide(FilterSettings base, OutOfFocusLight measured, Optics optics, IlluminationParameters params) {
         String what = measured == null ? "out-of-focus light not measured" : measured.describe();
-        boolean on = this == ON || (this == AUTO && measured != null && measured.measurable() && measured.fraction() >= OutOfFocusLight.SECTIONING_THRESHOLD);
+        boolean wanted = this == AUTO && measured != null && measured.measurable() && measured.fraction() >= OutOfFocusLight.SECTIONING_THRESHOLD;
+        double overlap = wanted && optics != null && params != null
+                ? ReconstructionPlan.attenuationOverlap(optics, params, sectioned(base)) : Double.NaN;
+        boolean noOverlap = overlap < ReconstructionPlan.MIN_ATTENUATION_OVERLAP;
+        boolean on = this == ON || wanted && !noOverlap;
         FilterSettings f = on ? sectioned(base) : base;
         String how;
         if (on) {
             how = String.format(Locale.ROOT, "optical sectioning on (%s, attenuation %s / %s 1/um)%s", f.scheme().label(),
                     trim(f.attStrength()), trim(f.attFwhm()), this == ON ? ", as chosen" : "");
+        } else if (noOverlap) {
+            how = String.format(Locale.ROOT, "optical sectioning off: with this pattern the shifted bands carry only %.0f %% of the "
+                    + "frequencies OTF attenuation would remove, so it could take out little of that light (auto needs %.0f %%); "
+                    + "choose sectioning on to try it anyway", 100 * overlap, 100 * ReconstructionPlan.MIN_ATTENUATION_OVERLAP);
         } else if (this == AUTO) {
             how = String.format(Locale.ROOT, "optical sectioning off (auto turns it on from %.0f %%)", 100 * OutOfFocusLight.SECTIONING_THRESHOLD);
         } else {

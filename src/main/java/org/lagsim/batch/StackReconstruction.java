@@ -170,7 +170,7 @@ public final class StackReconstruction {
         IlluminationParameters p = r.parameters();
         FilterSettings fs = req.adaptiveWiener() ? AdaptiveDefaults.adapt(req.filters(), f, bg, o, p) : req.filters();
         OutOfFocusLight oof = r.allFound() ? OutOfFocusLight.measure(f, o, bg, p) : null;
-        Sectioning.Decision d = req.sectioning().decide(fs, oof);
+        Sectioning.Decision d = req.sectioning().decide(fs, oof, o, p);
         double expected = req.lens() == Lens.CUSTOM ? Double.NaN : ResolutionTable.expectedGain(req.lens(), o.emissionNm(), req.mode());
         String from = req.lens().label() + " lens in " + req.mode().label() + " mode";
         return new ChannelEstimate(c, z, t, bg, p, d.filters, new QualityReport(c, o, expected, from, p, r, oof), d.message, o);

@@ -199,7 +199,7 @@ final class ReconstructCommand implements Command {
             }
         }
         OutOfFocusLight oof = OutOfFocusLight.measure(ref, optics, bg, params);
-        Sectioning.Decision decision = sectioning.decide(filters, oof);
+        Sectioning.Decision decision = sectioning.decide(filters, oof, optics, params);
         report = r == null ? Report.format(null, params, optics, Double.NaN, "", oof)
                 : Report.format(r, params, optics, CommonOptions.expectedGain(p, optics), CommonOptions.expectedFrom(p), oof);
         out.println(optics);

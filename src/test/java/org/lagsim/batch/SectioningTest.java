@@ -45,7 +45,7 @@ class SectioningTest {
         SimFrame f = s.frame(0);
         double bg = Background.estimate(f);
         IlluminationParameters p = IlluminationEstimator.estimate(f, s.optics(), bg, EstimationSettings.DEFAULT);
-        Sectioning.Decision d = Sectioning.AUTO.decide(FilterSettings.DEFAULT, OutOfFocusLight.measure(f, s.optics(), bg, p));
+        Sectioning.Decision d = Sectioning.AUTO.decide(FilterSettings.DEFAULT, OutOfFocusLight.measure(f, s.optics(), bg, p), s.optics(), p);
         float[] img = ReconstructionPlan.create(SIZE, SIZE, s.optics(), p, d.filters).reconstruct(f, bg);
         float[] wiener = ReconstructionPlan.create(SIZE, SIZE, s.optics(), p, FilterSettings.DEFAULT).reconstruct(f, bg);
         return new Run(d, img, wiener);
@@ -130,5 +130,26 @@ class SectioningTest {
         assertSame(base, Sectioning.OFF.decide(base, null).filters);
         assertFalse(Sectioning.AUTO.decide(base, null).on, "not measured: off");
         assertThrows(IllegalArgumentException.class, () -> Sectioning.parse("maybe"));
+    }
+
+    @Test
+    void autoStaysOffWhereAttenuationCouldNotRemoveTheHaze() {
+        // A pattern at 0.9 x the cutoff: the haze is measurable (the OTF there is about 0.03), but the shifted bands carry
+        // only about a quarter of the notched frequencies (attenuationOverlap), so attenuation would remove little of it.
+        for (long seed : new long[] {31, 32}) {
+            SimulatedStack s = Simulator.simulate(SimulationSettings.preset("water60x").size(SIZE).seed(seed).peakPhotons(2000)
+                    .kFractionOfCutoff(0.9).defocusedLayer(3, 2).build());
+            Run r = withDefaults(s);
+            System.out.printf("pattern 0.9 x cutoff, layer 3x at 2 um, seed %d: %s%n", seed, r.decision.message);
+            assertTrue(r.decision.measured.measurable() && r.decision.measured.fraction() >= OutOfFocusLight.SECTIONING_THRESHOLD,
+                    "the haze is measured: " + r.decision.message);
+            assertFalse(r.decision.on, r.decision.message);
+            assertTrue(r.decision.message.contains("could take out little"), r.decision.message);
+            assertArrayEquals(r.wienerOut, r.image, "the result is today's");
+            // The same data at 0.67 x the cutoff (the 60X water lens's pattern): auto turns sectioning on.
+            SimulatedStack inside = Simulator.simulate(SimulationSettings.preset("water60x").size(SIZE).seed(seed).peakPhotons(2000)
+                    .defocusedLayer(3, 2).build());
+            assertTrue(withDefaults(inside).decision.on);
+        }
     }
 }
