@@ -97,6 +97,19 @@ final class CorrelationMap {
     /** Independent resolution cells in a region of this many 2x-grid bins: the map is sampled finer than the field resolves. */
     double cells(int bins) { return Math.max(1, bins * (double) sp.cw * sp.ch / ((double) sp.n * sp.m)); }
 
+    /** Independent resolution cells of the whole search region. */
+    double searchCells() { return cells(regionBins); }
+
+    /**
+     * Resolution cells of the search region within kMin..kMax (cycles/px) and this fraction of all
+     * directions: the annulus' area times the field's size (not clipped at the camera's Nyquist frequency).
+     */
+    double annulusCells(double kMin, double kMax, double directionFraction) {
+        double r0 = Math.max(kMin, lo), r1 = Math.min(kMax, hi);
+        if (r1 <= r0 || directionFraction <= 0) return 1;
+        return Math.max(1, directionFraction * Math.PI * (r1 * r1 - r0 * r0) * sp.cw * sp.ch);
+    }
+
     /** The peaks of this map, strongest first, at most max of them, none within 2 raw bins of a stronger one. */
     List<PeakCandidate> candidates(int max) {
         List<int[]> maxima = new ArrayList<>();

@@ -18,6 +18,7 @@ import java.util.Locale;
 public final class EstimationResult {
     private final IlluminationParameters parameters;
     private final double[] peakContrast;
+    private final double jointScore;
     private final double[] score;
     private final double[] modulation;
     private final String[] failure;
@@ -27,9 +28,10 @@ public final class EstimationResult {
      * @param failure per angle null when found, else why not
      * @param modulation per angle the measured modulation (may lie outside what the parameters can hold)
      */
-    public EstimationResult(IlluminationParameters parameters, double[] peakContrast, double[] score, double[] modulation,
+    public EstimationResult(IlluminationParameters parameters, double[] peakContrast, double jointScore, double[] score, double[] modulation,
                             String[] failure, List<String> notes) {
         this.parameters = parameters;
+        this.jointScore = jointScore;
         this.peakContrast = peakContrast.clone();
         this.score = score.clone();
         this.modulation = modulation.clone();
@@ -44,7 +46,13 @@ public final class EstimationResult {
     /** Correlation peak height over the mean of its search ring, per angle. */
     public double peakContrast(int angle) { return peakContrast[angle]; }
 
-    /** The detection score of the angle's peak (PatternDecision); at least PatternDecision.THRESHOLD when found by it. */
+    /** The detection score of all angles' peaks together over the whole spectrum (PatternDecision); at least PatternDecision.THRESHOLD when found. */
+    public double jointScore() { return jointScore; }
+
+    /**
+     * The detection score of the angle's peak within the region the other angles' peaks leave for it
+     * (PatternDecision); at least PatternDecision.THRESHOLD when found.
+     */
     public double score(int angle) { return score[angle]; }
 
     /** The modulation as measured (NaN when the fit found no signal). */

@@ -21,6 +21,9 @@ import java.util.stream.IntStream;
  * PatternDecision (the calibrated found / not-found rule).
  */
 public final class IlluminationEstimator {
+    /** Larger fields are searched coarsely on their central COARSE_FIELD_PX pixels (speed), then refined on the whole field. */
+    static final int COARSE_FIELD_PX = 256;
+
     private IlluminationEstimator() {}
 
     /**
@@ -41,11 +44,16 @@ public final class IlluminationEstimator {
     public static EstimationResult estimateDetailed(SimFrame frame, Optics optics, double background, EstimationSettings settings) {
         FrameCheck.check(frame);
         EstimationSpectra sp = new EstimationSpectra(frame, optics, background, settings.maxFieldPx());
+        // The coarse search needs no more than a COARSE_FIELD_PX field to place the peak within a
+        // fraction of that field's bin, and the refinement moves it from there on the whole field.
+        EstimationSpectra coarse = Math.max(sp.cw, sp.ch) <= COARSE_FIELD_PX ? sp
+                : new EstimationSpectra(frame, optics, background, Math.min(settings.maxFieldPx(), COARSE_FIELD_PX));
         int nA = sp.nA;
         CorrelationMap[] maps = new CorrelationMap[nA];
-        IntStream.range(0, nA).parallel().forEach(a -> maps[a] = new CorrelationMap(sp, a, settings));
+        IntStream.range(0, nA).parallel().forEach(a -> maps[a] = new CorrelationMap(coarse, a, settings));
         List<String> notes = Collections.synchronizedList(new ArrayList<>());
-        PeakCandidate[] chosen = JointSelection.choose(maps, notes);
+        JointSelection.Choice choice = JointSelection.choose(maps, notes);
+        PeakCandidate[] chosen = choice.peaks;
         AngleFit[] fits = new AngleFit[nA];
         IntStream.range(0, nA).parallel().forEach(a -> fits[a] = new AngleFit(sp, a, chosen[a], settings.perImagePhases()));
         List<AngleParameters> out = new ArrayList<>();
@@ -53,14 +61,14 @@ public final class IlluminationEstimator {
         String[] failure = new String[nA];
         for (int a = 0; a < nA; a++) {
             contrast[a] = chosen[a].contrast;
-            score[a] = chosen[a].significance;
+            score[a] = choice.angleScores[a];
             modulation[a] = fits[a].modulation;
-            failure[a] = PatternDecision.failure(score[a], modulation[a]);
+            failure[a] = PatternDecision.failure(choice.jointScore, score[a], modulation[a]);
             // An angle that was not found keeps its best-guess k and phases; its modulation only has to be valid for the record.
             double m = modulation[a];
             if (!(m > 0 && m <= 2)) m = Math.max(PatternDecision.MIN_MODULATION, Math.min(2, Double.isNaN(m) ? 0 : m));
             out.add(fits[a].toParameters(m));
         }
-        return new EstimationResult(new IlluminationParameters(out), contrast, score, modulation, failure, notes);
+        return new EstimationResult(new IlluminationParameters(out), contrast, choice.jointScore, score, modulation, failure, notes);
     }
 }

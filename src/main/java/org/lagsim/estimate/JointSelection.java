@@ -28,8 +28,24 @@ final class JointSelection {
 
     private JointSelection() {}
 
-    /** One chosen peak per angle (never null) and the notes on choices a reader should know about. */
-    static PeakCandidate[] choose(CorrelationMap[] maps, List<String> notes) {
+    /** The chosen peaks with their detection scores. */
+    static final class Choice {
+        /** One peak per angle, never null. */
+        final PeakCandidate[] peaks;
+        /** Score of all angles' peaks together (PatternDecision.jointSignificance) over the whole spectrum. */
+        final double jointScore;
+        /** Per angle: the score of its peak within the region the other angles' peaks leave for it. */
+        final double[] angleScores;
+
+        Choice(PeakCandidate[] peaks, double jointScore, double[] angleScores) {
+            this.peaks = peaks;
+            this.jointScore = jointScore;
+            this.angleScores = angleScores;
+        }
+    }
+
+    /** One chosen peak per angle and its scores, and the notes on choices a reader should know about. */
+    static Choice choose(CorrelationMap[] maps, List<String> notes) {
         int nA = maps.length;
         List<List<PeakCandidate>> offered = new ArrayList<>();
         for (int a = 0; a < nA; a++) offered.add(withoutSharedPeaks(maps, a, notes));
@@ -38,20 +54,77 @@ final class JointSelection {
         PeakCandidate[] best = new PeakCandidate[nA];
         search(offered, 0, new PeakCandidate[nA], best, new double[] {Double.NEGATIVE_INFINITY});
         for (int a = 0; a < nA; a++) {
-            PeakCandidate strongest = offered.get(a).isEmpty() ? null : offered.get(a).get(0);
-            if (best[a] == null || best[a].significance < PatternDecision.THRESHOLD) {
-                PeakCandidate near = predicted(maps[a], best, a);
-                if (near != null) {
-                    notes.add(String.format(Locale.ROOT, "angle %d: searched where the other angles predict the pattern and found %s", a + 1, near));
-                    best[a] = near;
-                }
+            if (best[a] != null) continue;
+            PeakCandidate near = predicted(maps[a], best, a);
+            if (near != null) {
+                notes.add(String.format(Locale.ROOT, "angle %d: searched where the other angles predict the pattern and found %s", a + 1, near));
+                best[a] = near;
             }
+        }
+        for (int a = 0; a < nA; a++) {
+            PeakCandidate strongest = offered.get(a).isEmpty() ? null : offered.get(a).get(0);
             if (best[a] == null) best[a] = strongest != null ? strongest : maps[a].bestNear(maps[a].lo, maps[a].hi, 0, 90);
             if (best[a] == null) throw new IllegalArgumentException("angle " + (a + 1) + ": the correlation map has no peak away from the camera's Nyquist frequency: check the pixel size");
             if (strongest != null && strongest != best[a] && strongest.significance >= PatternDecision.THRESHOLD)
                 notes.add(String.format(Locale.ROOT, "angle %d: the strongest peak (%s) does not fit the other angles; kept %s", a + 1, strongest, best[a]));
         }
-        return best;
+        return scored(maps, best);
+    }
+
+    /**
+     * The scores of one peak per angle. The joint score counts the sets of resolution cells that fit
+     * one instrument: every cell of the strongest angle's search region, times, for each further
+     * angle (by decreasing contrast), the cells that fit the angles before it. Each angle's own score
+     * counts the cells of its map that fit all the other angles' peaks.
+     */
+    static Choice scored(CorrelationMap[] maps, PeakCandidate[] peaks) {
+        int nA = peaks.length;
+        Integer[] order = new Integer[nA];
+        for (int a = 0; a < nA; a++) order[a] = a;
+        java.util.Arrays.sort(order, (x, y) -> Double.compare(peaks[y].contrast, peaks[x].contrast));
+        double log10Sets = Math.log10(maps[order[0]].searchCells());
+        boolean[] given = new boolean[nA];
+        given[order[0]] = true;
+        for (int i = 1; i < nA; i++) {
+            log10Sets += Math.log10(Math.max(1, fittingCells(maps[order[i]], peaks, order[i], given)));
+            given[order[i]] = true;
+        }
+        double[] contrasts = new double[nA], angleScores = new double[nA];
+        for (int a = 0; a < nA; a++) {
+            contrasts[a] = peaks[a].contrast;
+            boolean[] others = new boolean[nA];
+            java.util.Arrays.fill(others, true);
+            others[a] = false;
+            angleScores[a] = nA == 1 ? peaks[a].significance : PatternDecision.significance(peaks[a].contrast, fittingCells(maps[a], peaks, a, others));
+        }
+        return new Choice(peaks, PatternDecision.jointSignificance(contrasts, log10Sets), angleScores);
+    }
+
+    /**
+     * Resolution cells of angle a's search region where a peak would fit the given angles' peaks:
+     * |k| within KMAG_SPREAD of all of them and a direction that fits each (directionsFit). The
+     * region is an annulus cut into sectors; its area is computed, not clipped at the camera's
+     * Nyquist frequency (which only overcounts, keeping the score conservative).
+     */
+    static double fittingCells(CorrelationMap map, PeakCandidate[] peaks, int a, boolean[] given) {
+        int nA = peaks.length;
+        double kMin = 0, kMax = Double.POSITIVE_INFINITY;
+        boolean any = false;
+        for (int b = 0; b < nA; b++) {
+            if (b == a || !given[b]) continue;
+            any = true;
+            kMin = Math.max(kMin, peaks[b].kMag() / (1 + KMAG_SPREAD));
+            kMax = Math.min(kMax, peaks[b].kMag() * (1 + KMAG_SPREAD));
+        }
+        if (!any) return map.searchCells();
+        int steps = 720, allowed = 0;
+        for (int i = 0; i < steps; i++) {
+            double dir = Math.PI * (i + 0.5) / steps;
+            boolean ok = true;
+            for (int b = 0; b < nA && ok; b++) if (b != a && given[b] && !directionsFit(dir, peaks[b].angle(), nA)) ok = false;
+            if (ok) allowed++;
+        }
+        return map.annulusCells(kMin, kMax, allowed / (double) steps);
     }
 
     /** The angle's peaks, strongest first, minus those that stand out at the same k in another angle too. */
@@ -74,11 +147,13 @@ final class JointSelection {
         return out;
     }
 
-    /** Depth-first over one peak (or none) per angle, keeping the consistent set with the largest summed score. */
+    /** Depth-first over one peak (or none) per angle, keeping the consistent set with the largest summed squared contrast. */
     private static void search(List<List<PeakCandidate>> offered, int a, PeakCandidate[] current, PeakCandidate[] best, double[] bestScore) {
         if (a == current.length) {
+            // Summed squared contrast: the log-likelihood of the peaks, so a complete set of moderate
+            // peaks beats one strong peak with the others left empty.
             double s = 0;
-            for (PeakCandidate c : current) if (c != null) s += Math.max(0, c.significance);
+            for (PeakCandidate c : current) if (c != null) s += c.contrast * c.contrast;
             if (s > bestScore[0]) {
                 bestScore[0] = s;
                 System.arraycopy(current, 0, best, 0, current.length);
@@ -124,7 +199,7 @@ final class JointSelection {
         double kSum = 0;
         List<Double> dirs = new ArrayList<>();
         for (int b = 0; b < nA; b++) {
-            if (b == a || chosen[b] == null || chosen[b].significance < PatternDecision.THRESHOLD) continue;
+            if (b == a || chosen[b] == null) continue;
             kSum += chosen[b].kMag();
             dirs.add(chosen[b].angle());
         }

@@ -28,10 +28,33 @@ public final class PatternDecision {
         return Math.PI * contrast * contrast / 4 / Math.log(10) - Math.log10(Math.max(1, cells));
     }
 
-    /** Null when the angle's pattern counts as found, otherwise why not (for the message naming the angle). */
-    static String failure(double score, double modulation) {
+    /**
+     * The detection score of a set of peaks, one per angle, that fit one instrument: -log10 of the
+     * chance that noise alone puts such a set anywhere, given log10 of the number of consistent sets
+     * of resolution cells. Each peak's tail probability is p = exp(-pi c^2 / 4); the product of n
+     * independent uniform p-values is below t = prod p with probability t sum_{j<n} (-ln t)^j / j!.
+     */
+    static double jointSignificance(double[] contrasts, double log10Sets) {
+        double lnT = 0;
+        for (double c : contrasts) lnT += Math.PI * c * c / 4;
+        double term = 1, sum = 1;
+        for (int j = 1; j < contrasts.length; j++) {
+            term *= lnT / j;
+            sum += term;
+        }
+        return (lnT - Math.log(sum)) / Math.log(10) - Math.max(0, log10Sets);
+    }
+
+    /**
+     * Null when the angle's pattern counts as found, otherwise why not (for the message naming the
+     * angle): the angles' peaks together must score at least THRESHOLD over the whole spectrum, and
+     * this angle's peak at least THRESHOLD within the region the other angles leave for it.
+     */
+    static String failure(double jointScore, double score, double modulation) {
+        if (jointScore < THRESHOLD)
+            return String.format(Locale.ROOT, "the angles' peaks together score %.1f, below the %.1f a pattern needs (noise or the object's own structure can make such peaks)", jointScore, THRESHOLD);
         if (score < THRESHOLD)
-            return String.format(Locale.ROOT, "its strongest peak scores %.1f, below the %.1f a pattern needs (noise or the object's own structure can make such peaks)", score, THRESHOLD);
+            return String.format(Locale.ROOT, "its peak scores %.1f where the other angles put the pattern, below the %.1f a pattern needs", score, THRESHOLD);
         if (!(modulation >= MIN_MODULATION))
             return Double.isNaN(modulation) ? "the modulation fit found no signal"
                     : String.format(Locale.ROOT, "its modulation %.3f is below %.2f", modulation, MIN_MODULATION);

@@ -54,11 +54,12 @@ class PatternRefusalTest {
 
     @Test
     void modulationOutsideTheRangeOfA2BeamPatternIsAFailure() {
-        assertNull(PatternDecision.failure(10, 0.8));
-        assertNull(PatternDecision.failure(PatternDecision.THRESHOLD, PatternDecision.MAX_MODULATION));
-        assertTrue(PatternDecision.failure(10, 1.2).contains("above 1.1"));
-        assertTrue(PatternDecision.failure(10, 0.03).contains("below 0.05"));
-        assertTrue(PatternDecision.failure(10, Double.NaN).contains("no signal"));
-        assertTrue(PatternDecision.failure(PatternDecision.THRESHOLD - 0.1, 0.8).contains("below"));
+        assertNull(PatternDecision.failure(10, 10, 0.8));
+        assertNull(PatternDecision.failure(PatternDecision.THRESHOLD, PatternDecision.THRESHOLD, PatternDecision.MAX_MODULATION));
+        assertTrue(PatternDecision.failure(10, 10, 1.2).contains("above 1.1"));
+        assertTrue(PatternDecision.failure(10, 10, 0.03).contains("below 0.05"));
+        assertTrue(PatternDecision.failure(10, 10, Double.NaN).contains("no signal"));
+        assertTrue(PatternDecision.failure(PatternDecision.THRESHOLD - 0.1, 10, 0.8).contains("together score"));
+        assertTrue(PatternDecision.failure(10, PatternDecision.THRESHOLD - 0.1, 0.8).contains("where the other angles put the pattern"));
     }
 }
