@@ -32,7 +32,10 @@ final class JointSelection {
     static final class Choice {
         /** One peak per angle, never null. */
         final PeakCandidate[] peaks;
-        /** Score of all angles' peaks together (PatternDecision.jointSignificance) over the whole spectrum. */
+        /**
+         * Score of all angles' peaks together over the whole spectrum: the smaller of their joint
+         * score (PatternDecision.jointSignificance) and the strongest peak's own score there.
+         */
         final double jointScore;
         /** Per angle: the score of its peak within the region the other angles' peaks leave for it. */
         final double[] angleScores;
@@ -97,7 +100,11 @@ final class JointSelection {
             others[a] = false;
             angleScores[a] = nA == 1 ? peaks[a].significance : PatternDecision.significance(peaks[a].contrast, fittingCells(maps[a], peaks, a, others));
         }
-        return new Choice(peaks, PatternDecision.jointSignificance(contrasts, log10Sets), angleScores);
+        // On small pattern-free fields the joint score alone reads high (median 1-2 on noise at
+        // 64-84 px where a p-value's would be 0.3: the map's tails are heavier than Rayleigh's), so
+        // the strongest angle must also stand out over the whole spectrum on its own.
+        double strongestAlone = PatternDecision.significance(peaks[order[0]].contrast, maps[order[0]].searchCells());
+        return new Choice(peaks, Math.min(strongestAlone, PatternDecision.jointSignificance(contrasts, log10Sets)), angleScores);
     }
 
     /**

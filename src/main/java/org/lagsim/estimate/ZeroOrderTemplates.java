@@ -50,33 +50,28 @@ final class ZeroOrderTemplates {
         Fft2D.of(n, m).forward(shifted);
         c0k = new float[2 * nm];
         wk = new float[nm];
-        double axisX = 1.0 / sp.cw, axisY = 1.0 / sp.ch;
-        for (int v = 0; v < m; v++)
-            for (int u = 0; u < n; u++) {
-                int s = 2 * (Fft2D.binOf(v - iy, m) * n + Fft2D.binOf(u - ix, n));
-                int i = v * n + u;
-                c0k[2 * i] = shifted[s];
-                c0k[2 * i + 1] = shifted[s + 1];
-                double fx = Spectra.frequency(u, n), fy = Spectra.frequency(v, m);
-                double hs = sp.optics.otf(fx - kx, fy - ky);
-                double h0 = sp.otf[i];
-                boolean aliased = Math.max(Math.abs(fx), Math.abs(fy)) > ALIAS_GUARD;
-                boolean onAxis = Math.abs(fx - kx) < axisX || Math.abs(fy - ky) < axisY;
-                wk[i] = hs > OTF_MASK && h0 > OTF_MASK && !aliased && !onAxis ? (float) hs : 0f;
-            }
         // Fitting the +1 and -1 band templates at once per image keeps the -1 band from biasing each image's phase.
         plus = new float[2 * nm];
         minus = new float[2 * nm];
         weight = new float[nm];
-        for (int v = 0; v < m; v++)
+        double axisX = 1.0 / sp.cw, axisY = 1.0 / sp.ch;
+        for (int v = 0; v < m; v++) {
+            double fy = Spectra.frequency(v, m);
+            int sRow = Fft2D.binOf(v - iy, m) * n;
             for (int u = 0; u < n; u++) {
+                int s = 2 * (sRow + Fft2D.binOf(u - ix, n));
                 int i = v * n + u;
+                c0k[2 * i] = shifted[s];
+                c0k[2 * i + 1] = shifted[s + 1];
+                double fx = Spectra.frequency(u, n);
+                double hm = sp.optics.otf(fx - kx, fy - ky);  // OTF at f - k
                 double h0 = sp.otf[i];
-                if (h0 <= OTF_MASK) continue;
-                double fx = Spectra.frequency(u, n), fy = Spectra.frequency(v, m);
                 // Near the camera's Nyquist frequency the raw data are aliased when the OTF reaches past it.
-                if (Math.max(Math.abs(fx), Math.abs(fy)) > ALIAS_GUARD) continue;
-                double hm = sp.optics.otf(fx - kx, fy - ky), hp = sp.optics.otf(fx + kx, fy + ky);
+                boolean aliased = Math.max(Math.abs(fx), Math.abs(fy)) > ALIAS_GUARD;
+                boolean onAxis = Math.abs(fx - kx) < axisX || Math.abs(fy - ky) < axisY;
+                wk[i] = hm > OTF_MASK && h0 > OTF_MASK && !aliased && !onAxis ? (float) hm : 0f;
+                if (h0 <= OTF_MASK || aliased) continue;
+                double hp = sp.optics.otf(fx + kx, fy + ky);
                 double w = 1;
                 boolean any = false;
                 if (hm > OTF_MASK) {
@@ -86,13 +81,15 @@ final class ZeroOrderTemplates {
                     any = true;
                 }
                 if (hp > OTF_MASK) {
-                    int mi = ((m - v) % m) * n + (n - u) % n; // C0(f + k) = conj(C0(-f - k))
-                    minus[2 * i] = (float) (h0 * c0k[2 * mi] / hp);
-                    minus[2 * i + 1] = (float) (-h0 * c0k[2 * mi + 1] / hp);
+                    // C0(f + k) = conj(C0(-f - k)), read from the moved spectrum at -f.
+                    int mi = 2 * (Fft2D.binOf(-(Fft2D.signedIndex(v, m)) - iy, m) * n + Fft2D.binOf(-(Fft2D.signedIndex(u, n)) - ix, n));
+                    minus[2 * i] = (float) (h0 * shifted[mi] / hp);
+                    minus[2 * i + 1] = (float) (-h0 * shifted[mi + 1] / hp);
                     w *= hp * hp;
                     any = true;
                 }
                 weight[i] = any ? (float) w : 0f;
             }
+        }
     }
 }

@@ -42,6 +42,44 @@ class PatternRefusalTest {
         assertTrue(falselyFound <= 3, falselyFound + " of " + angles + " angles of pattern-free stacks passed as found");
     }
 
+    /**
+     * Two strong angles must not carry a third that has no pattern: the joint score is high, but the
+     * third angle's own score where the other two put the pattern is not (the calibration measured
+     * 0 of 90 such angles found).
+     */
+    @ParameterizedTest(name = "{0}")
+    @org.junit.jupiter.params.provider.ValueSource(strings = {"tirf100x", "water60x", "nyquist"})
+    void anAngleWithoutPatternIsNotFoundOnTheStrengthOfTheOthers(String preset) {
+        for (long seed = 1; seed <= 2; seed++) {
+            org.lagsim.simulate.SimulatedStack s = org.lagsim.simulate.Simulator.simulate(
+                    SimulationSettings.preset(preset).size(128).peakPhotons(1000).modulation(0.8, 0.8, 1e-6).seed(seed).build());
+            EstimationResult r = IlluminationEstimator.estimateDetailed(s.frame(0), s.optics(), s.cameraOffset(), EstimationSettings.DEFAULT);
+            assertTrue(r.jointScore() >= PatternDecision.THRESHOLD, preset + " seed " + seed + ": joint score " + r.jointScore());
+            assertTrue(r.found(0) && r.found(1), preset + " seed " + seed + ": the patterned angles should be found: " + r.noPatternMessage());
+            assertFalse(r.found(2), preset + " seed " + seed + ": angle 3 has no pattern but was found (score " + r.score(2) + ")");
+            assertTrue(r.noPatternMessage().startsWith("no illumination pattern found in angle 3"), r.noPatternMessage());
+        }
+    }
+
+    /**
+     * The joint score is -log10 of a p-value: on Rayleigh-distributed contrasts of three independent
+     * cells (one set, log10 N = 0) it must reach 1 in 10 % and 2 in 1 % of the draws.
+     */
+    @Test
+    void jointScoreIsCalibratedOnPureNoise() {
+        java.util.Random rnd = new java.util.Random(42);
+        int draws = 200_000, over1 = 0, over2 = 0;
+        double[] c = new double[3];
+        for (int i = 0; i < draws; i++) {
+            for (int a = 0; a < 3; a++) c[a] = Math.sqrt(-4 * Math.log(1 - rnd.nextDouble()) / Math.PI);
+            double s = PatternDecision.jointSignificance(c, 0);
+            if (s >= 1) over1++;
+            if (s >= 2) over2++;
+        }
+        assertTrue(Math.abs(over1 / (double) draws - 0.1) < 0.005, "P(joint >= 1) = " + over1 / (double) draws);
+        assertTrue(Math.abs(over2 / (double) draws - 0.01) < 0.0015, "P(joint >= 2) = " + over2 / (double) draws);
+    }
+
     @Test
     void estimateThrowsWhatTheDetailedResultSays() {
         SimFrame f = PatternFreeStacks.frame(PatternFreeStacks.Kind.WIDEFIELD, "tirf100x", 128, 1000, 7);
