@@ -60,7 +60,8 @@ class HardCasesTest {
             assertTrue(r.allFound(), name + ", seed " + seed + ": " + r.noPatternMessage());
             double maxBins = s.width() < 100 ? 0.25 : 0.2;
             // The modulation depends on the OTF given, so it is checked with the true optics only.
-            double maxDm = naOff != 0 || emissionOff != 0 ? 1 : name.startsWith("line-pair") ? 0.25 : 0.1;
+            // One angle 1.3x brighter: each angle's m against its own planes, within 0.05 (0.94 / 0.72 / 0.73 against the mean of all planes).
+            double maxDm = naOff != 0 || emissionOff != 0 ? 1 : name.startsWith("line-pair") ? 0.25 : name.startsWith("one angle") ? 0.05 : 0.1;
             assertMatches(name + ", seed " + seed, s, r.parameters(), maxBins, maxDm);
         }
     }
