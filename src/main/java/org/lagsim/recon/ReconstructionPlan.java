@@ -34,8 +34,11 @@ public final class ReconstructionPlan {
     private final SoftReference<float[]> keptDenominator;
     /** Kept likewise: the band OTFs on the raw grid, which depend on the same things as the denominator. */
     private final SoftReference<float[][]> keptBandOtf;
+    /** With attenuation, the denominator without the notch (for the in-focus transfer); null without. */
+    private final SoftReference<float[]> keptPlainDenominator;
 
-    private ReconstructionPlan(int width, int height, Optics optics, IlluminationParameters params, FilterSettings filters, float[] den, float[][] bandOtf) {
+    private ReconstructionPlan(int width, int height, Optics optics, IlluminationParameters params, FilterSettings filters, float[] den, float[] den0,
+            float[][] bandOtf) {
         this.width = width;
         this.height = height;
         this.optics = optics;
@@ -45,8 +48,14 @@ public final class ReconstructionPlan {
         this.hp = Spectra.paddedSize(height);
         this.w2 = 2 * wp;
         this.h2 = 2 * hp;
-        if (den == null) den = denominator();
+        if (!filters.attenuation()) den0 = null;
+        if (den == null || filters.attenuation() && den0 == null) {
+            float[][] d = denominators();
+            den = d[0];
+            den0 = d[1];
+        }
         keptDenominator = new SoftReference<>(den);
+        keptPlainDenominator = new SoftReference<>(den0);
         RichardsonLucy rlOut = null;
         if (filters.scheme().rlOut()) {
             // RL out: the combined bands are the object seen through the effective OTF den(g); normalise it to 1 at 0.
@@ -64,12 +73,19 @@ public final class ReconstructionPlan {
             rlIn = new RichardsonLucy(wp, hp, otf);
         }
         if (bandOtf == null) bandOtf = new float[params.nAngles() + 1][];
-        path = new FramePath(this, outputFilter(den), rlIn, rlOut, bandOtf);
+        path = new FramePath(this, outputFilter(den, den0), rlIn, rlOut, bandOtf);
         keptBandOtf = new SoftReference<>(bandOtf);
     }
 
-    /** Wiener: A / (den + w^2), scaled to unit transfer at zero frequency; RL out: 1 / den(0). */
-    private float[] outputFilter(float[] den) {
+    /**
+     * Wiener: A / (den + w^2), scaled to unit transfer at zero frequency; RL out: 1 / den(0). With
+     * OTF attenuation the in-focus light's transfer is kept exactly as it is without: the filter is
+     * A u den0 / (den (den0 + w^2)), den0 the denominator without the notch, so the notch changes
+     * which band each frequency is taken from but not how much of it the result keeps. (Dividing
+     * the notched sum by den + w^2 instead lets w^2 act on the smaller notched denominator: with a
+     * pattern near or beyond the cutoff the low frequencies then lost up to 14 % against the rest.)
+     */
+    private float[] outputFilter(float[] den, float[] den0) {
         float[] outputFilter = new float[w2 * h2];
         if (filters.scheme().rlOut()) {
             java.util.Arrays.fill(outputFilter, (float) (1 / (double) den[0]));
@@ -81,7 +97,8 @@ public final class ReconstructionPlan {
         double exponent = Math.sqrt(2) * filters.apoStrength();
         // Unit transfer at zero frequency, den/(den + w^2) = 1 there: the output's intensity units
         // (those of one raw image) then do not depend on the Wiener parameter.
-        double unit = (den[0] + w2p) / den[0];
+        float[] plain = den0 != null ? den0 : den;
+        double unit = (plain[0] + w2p) / plain[0];
         // The apodisation depends on |gx| and |gy| only: one quadrant of powers serves all four.
         int qw = w2 / 2 + 1, qh = h2 / 2 + 1;
         double[] apo = new double[qw * qh];
@@ -97,7 +114,12 @@ public final class ReconstructionPlan {
             int qv = Math.abs(Fft2D.signedIndex(v, h2)) * qw;
             for (int u = 0; u < w2; u++) {
                 double a = apo[qv + Math.abs(Fft2D.signedIndex(u, w2))];
-                outputFilter[v * w2 + u] = a == 0 ? 0f : (float) (unit * a / (den[v * w2 + u] + w2p));
+                int i = v * w2 + u;
+                double f;
+                if (a == 0) f = 0;
+                else if (den0 == null) f = unit * a / (den[i] + w2p);
+                else f = den[i] > 0 ? unit * a * den0[i] / ((double) den[i] * (den0[i] + w2p)) : 0;
+                outputFilter[i] = (float) f;
             }
         }
         return outputFilter;
@@ -105,12 +127,29 @@ public final class ReconstructionPlan {
 
     /**
      * OTF used to weight a band at detection frequency (fx, fy) cycles/px: the detection OTF, times
-     * the optical-sectioning notch around the band's own origin when OTF attenuation is on.
+     * the optical-sectioning notch around the band's own origin when OTF attenuation is on. Both
+     * the zero order (shifted false) and the shifted bands are notched: the fringes of a 2-beam
+     * pattern reach through the whole depth, so a defocused layer's light is in the shifted bands
+     * too, near their own origin, with the contrast of the defocused OTF at the pattern frequency.
      */
-    double weightedOtf(double fx, double fy) {
-        double o = bandWeight(fx, fy);
-        if (o == 0 || !filters.attenuation()) return o;
-        return o * notch(fx, fy);
+    double weightedOtf(double fx, double fy, boolean shifted) {
+        double o = bandWeight(optics, filters, fx, fy);
+        if (!filters.attenuation()) return o;
+        return shifted ? shiftedWeight(optics, filters, fx, fy, o) : zeroOrderWeight(optics, filters, fx, fy, o);
+    }
+
+    /** With attenuation, the zero order's weight at detection frequency (fx, fy) where its transfer is o: notched around 0. */
+    private static double zeroOrderWeight(Optics optics, FilterSettings filters, double fx, double fy, double o) {
+        return o == 0 ? 0 : o * notch(optics, filters, fx, fy);
+    }
+
+    /**
+     * With attenuation, a shifted band's weight at detection frequency (fx, fy) where its transfer
+     * is o: notched around the band's own origin, where a defocused layer's attenuated fringes put
+     * their light (ShiftedBandNotchTest).
+     */
+    private static double shiftedWeight(Optics optics, FilterSettings filters, double fx, double fy, double o) {
+        return o == 0 ? 0 : o * notch(optics, filters, fx, fy);
     }
 
     /**
@@ -122,8 +161,8 @@ public final class ReconstructionPlan {
      * estimate then went to zero beside bright structures, d / (H conv e) hit the floor, and RL in
      * + RL out grew by 100x per step.
      */
-    private double bandWeight(double fx, double fy) {
-        return filters.scheme().rlOut() ? optics.otf(fx, fy) : dataOtf(fx, fy);
+    private static double bandWeight(Optics optics, FilterSettings filters, double fx, double fy) {
+        return filters.scheme().rlOut() ? optics.otf(fx, fy) : dataOtf(optics, filters, fx, fy);
     }
 
     /**
@@ -131,13 +170,13 @@ public final class ReconstructionPlan {
      * in its linearised effect (the raw images are already partly deconvolved; weighting them with
      * the plain OTF again would deconvolve twice).
      */
-    private double dataOtf(double fx, double fy) {
+    private static double dataOtf(Optics optics, FilterSettings filters, double fx, double fy) {
         double o = optics.otf(fx, fy);
         return filters.scheme().rlIn() ? RichardsonLucy.linearTransfer(o, filters.rlSteps()) : o;
     }
 
     /** Optical-sectioning notch around a band's own origin: 1 - strength exp(-4 ln2 d^2 / FWHM^2), d in 1/um. */
-    private double notch(double fx, double fy) {
+    private static double notch(Optics optics, FilterSettings filters, double fx, double fy) {
         double dUm = optics.toPerUm(Math.sqrt(fx * fx + fy * fy));
         double fwhm = filters.attFwhm();
         return 1 - filters.attStrength() * Math.exp(-4 * Math.log(2) * dUm * dUm / (fwhm * fwhm));
@@ -145,27 +184,88 @@ public final class ReconstructionPlan {
 
     /**
      * Sum over all bands of (weighted OTF) x (band OTF) at each 2x-grid frequency: the Wiener
-     * denominator without w^2. With attenuation this keeps the in-focus transfer flat (the notch
-     * enters once, as a weight) while the unmodulated out-of-focus light, present only in the zero
-     * order near its origin, is weighted down.
+     * denominator without w^2, with the notch when asked (the notch enters once, as a weight).
      */
-    float[] denominator() {
-        float[] den = new float[w2 * h2];
-        int nA = params.nAngles();
+    float[] denominator() { return denominators()[0]; }
+
+    /** The denominator with the plan's band weights and, with attenuation, the one without the notch (else null), in one pass. */
+    private float[][] denominators() {
+        boolean att = filters.attenuation();
+        float[] den = new float[w2 * h2], den0 = att ? new float[w2 * h2] : null;
+        double[] sums = new double[2];
         for (int v = 0; v < h2; v++) {
             double gy = Fft2D.signedIndex(v, h2) / (double) hp;
             for (int u = 0; u < w2; u++) {
                 double gx = Fft2D.signedIndex(u, w2) / (double) wp;
-                double s = nA * weightedOtf(gx, gy) * dataOtf(gx, gy);
-                for (int a = 0; a < nA; a++) {
-                    AngleParameters ap = params.angle(a);
-                    double px = gx + ap.kx(), py = gy + ap.ky(), mx = gx - ap.kx(), my = gy - ap.ky();
-                    s += weightedOtf(px, py) * dataOtf(px, py) + weightedOtf(mx, my) * dataOtf(mx, my);
-                }
-                den[v * w2 + u] = (float) s;
+                bandSums(optics, filters, params, gx, gy, sums);
+                den[v * w2 + u] = (float) sums[0];
+                if (att) den0[v * w2 + u] = (float) sums[1];
             }
         }
-        return den;
+        return new float[][] {den, den0};
+    }
+
+    /**
+     * Into sums: at output frequency (gx, gy), the sum over the bands of weight x transfer with the
+     * plan's weights (sums[0], zero order first) and without the notch (sums[1]).
+     */
+    private static void bandSums(Optics optics, FilterSettings filters, IlluminationParameters params, double gx, double gy, double[] sums) {
+        boolean att = filters.attenuation();
+        int nA = params.nAngles();
+        double d = dataOtf(optics, filters, gx, gy), b = bandWeight(optics, filters, gx, gy);
+        double s = nA * (att ? zeroOrderWeight(optics, filters, gx, gy, b) : b) * d, s0 = nA * b * d;
+        for (int a = 0; a < nA; a++) {
+            AngleParameters ap = params.angle(a);
+            double px = gx + ap.kx(), py = gy + ap.ky(), mx = gx - ap.kx(), my = gy - ap.ky();
+            double dp = dataOtf(optics, filters, px, py), dm = dataOtf(optics, filters, mx, my);
+            double bp = bandWeight(optics, filters, px, py), bm = bandWeight(optics, filters, mx, my);
+            s += (att ? shiftedWeight(optics, filters, px, py, bp) : bp) * dp + (att ? shiftedWeight(optics, filters, mx, my, bm) : bm) * dm;
+            s0 += bp * dp + bm * dm;
+        }
+        sums[0] = s;
+        sums[1] = s0;
+    }
+
+    /**
+     * With OTF attenuation: the shifted bands' share of the weight at zero frequency, 0 to 1 (NaN
+     * without attenuation). The notch takes the zero order's low frequencies and the shifted bands
+     * must supply them; at zero frequency the out-of-focus light that remains is about 1 minus this
+     * share of what it was. A pattern well inside the OTF (60X water lens, 0.67 of the cutoff) gives
+     * about 0.95; one at or beyond the cutoff (TIRF) gives 0: the notch can then not tell
+     * out-of-focus light from in-focus light.
+     */
+    public static double attenuationOverlap(Optics optics, IlluminationParameters params, FilterSettings filters) {
+        if (!filters.attenuation()) return Double.NaN;
+        double d = dataOtf(optics, filters, 0, 0);
+        double zero = params.nAngles() * zeroOrderWeight(optics, filters, 0, 0, d) * d;
+        double[] sums = new double[2];
+        bandSums(optics, filters, params, 0, 0, sums);
+        return sums[0] > 0 ? (sums[0] - zero) / sums[0] : 0;
+    }
+
+    /** Below this {@link #attenuationOverlap} a run with OTF attenuation gets a warning (docs/filters.md: how it was chosen). */
+    public static final double MIN_ATTENUATION_OVERLAP = 0.5;
+    /** Pattern frequency / cutoff where the overlap falls to 0.5 with the ideal OTF (0.86 Wiener out, 0.87 RL in), for the message. */
+    private static final double OVERLAP_PATTERN_LIMIT = 0.85;
+
+    /**
+     * The warning for OTF attenuation with a pattern that leaves the notched low frequencies to
+     * bands too weak to supply them, or null (also without attenuation).
+     */
+    public static String attenuationWarning(Optics optics, IlluminationParameters params, FilterSettings filters) {
+        double overlap = attenuationOverlap(optics, params, filters);
+        if (!(overlap < MIN_ATTENUATION_OVERLAP)) return null;
+        double k = 0;
+        for (int a = 0; a < params.nAngles(); a++) k += params.angle(a).kMagnitude() / optics.cutoffCyclesPerPx() / params.nAngles();
+        return String.format(java.util.Locale.ROOT,
+                "OTF attenuation with the pattern at %.2fx the OTF cutoff: the shifted bands %s, so the notch cannot tell out-of-focus "
+                        + "light from in-focus light and removes only about %.0f %% of the out-of-focus light at the lowest frequencies "
+                        + "(the in-focus image is kept, at the noise of the weak shifted bands); for TIRF or thin samples reconstruct "
+                        + "without attenuation; for thick samples use a pattern well inside the OTF (below about %.2fx the cutoff, "
+                        + "e.g. the 60X water lens in optical-sectioning mode at 0.67x)",
+                k, overlap <= 0 ? "lie beyond the cutoff and do not overlap the notch" : String.format(java.util.Locale.ROOT,
+                        "carry only %.0f %% of the notched low frequencies", 100 * overlap),
+                100 * overlap, OVERLAP_PATTERN_LIMIT);
     }
 
     /**
@@ -174,7 +274,7 @@ public final class ReconstructionPlan {
     public static ReconstructionPlan create(int width, int height, Optics optics, IlluminationParameters params, FilterSettings filters) {
         if (width < 64 || height < 64)
             throw new IllegalArgumentException("field is " + width + "x" + height + " px; SIM needs at least 64x64 px");
-        return new ReconstructionPlan(width, height, optics, params, filters, null, null);
+        return new ReconstructionPlan(width, height, optics, params, filters, null, null, null);
     }
 
     /**
@@ -189,13 +289,16 @@ public final class ReconstructionPlan {
                 && (!f.attenuation() || f.attStrength() == filters.attStrength() && f.attFwhm() == filters.attFwhm())
                 && f.scheme().rlIn() == filters.scheme().rlIn()
                 && (!f.scheme().rlIn() || f.rlSteps() == filters.rlSteps() && f.scheme().rlOut() == filters.scheme().rlOut());
-        float[] den = sameWeights ? keptDenominator.get() : null;
+        float[] den = sameWeights ? keptDenominator.get() : null, den0 = sameWeights ? keptPlainDenominator.get() : null;
         float[][] bandOtf = den != null ? keptBandOtf.get() : null;
-        return new ReconstructionPlan(width, height, optics, params, f, den, bandOtf);
+        return new ReconstructionPlan(width, height, optics, params, f, den, den0, bandOtf);
     }
 
     /** The output filter on the 2x grid (FFT order), for tests. */
-    float[] outputFilter() { return outputFilter(denominator()); }
+    float[] outputFilter() {
+        float[][] d = denominators();
+        return outputFilter(d[0], d[1]);
+    }
 
     public int width() { return width; }
     public int height() { return height; }
