@@ -69,6 +69,7 @@ public final class IlluminationEstimator {
             if (!(m > 0 && m <= 2)) m = Math.max(PatternDecision.MIN_MODULATION, Math.min(2, Double.isNaN(m) ? 0 : m));
             out.add(fits[a].toParameters(m));
         }
+        PatternDecision.unconfirmed(failure);
         return new EstimationResult(new IlluminationParameters(out), contrast, choice.jointScore, score, modulation, failure, notes);
     }
 }

@@ -46,6 +46,23 @@ public final class PatternDecision {
     }
 
     /**
+     * Refuses an angle whose pattern no other angle confirms: when of several angles only one is
+     * found, the scores that found it were measured in the region the other angles' peaks leave for
+     * it, but those peaks were then searched where it predicts them and did not stand out, so the
+     * "fit" is its own echo. A lone peak that stands out without a matching pattern in any other
+     * angle is far more often the object's own periodic structure (a line-pair or grating target at
+     * high photon counts, where the object's spectrum, not noise, sets the correlation map's floor)
+     * than a pattern that appears in one angle only. Changes failure in place.
+     */
+    static void unconfirmed(String[] failure) {
+        if (failure.length < 2) return;
+        int found = -1, count = 0;
+        for (int a = 0; a < failure.length; a++) if (failure[a] == null) { found = a; count++; }
+        if (count == 1)
+            failure[found] = "no other angle confirms its peak (none shows a pattern where a 2-beam instrument would put it), so it may be the object's own periodic structure";
+    }
+
+    /**
      * Null when the angle's pattern counts as found, otherwise why not (for the message naming the
      * angle): the angles' peaks together must score at least THRESHOLD over the whole spectrum, and
      * this angle's peak at least THRESHOLD within the region the other angles leave for it.
