@@ -47,6 +47,19 @@ class PackageDependencyTest {
         assertTrue(offenders.isEmpty(), "core classes must not use ImageJ or AWT: " + offenders);
     }
 
+    /** ImageJ and AWT code lives in ij and plugins only; the command line reaches the Fiji path through ij, with no ImageJ code of its own. */
+    @Test
+    void onlyIjAndPluginsUseImageJOrAwt() throws IOException {
+        List<String> offenders = new ArrayList<>();
+        for (Path f : sources()) {
+            String pkg = packageOf(f);
+            if (pkg.equals("ij") || pkg.equals("plugins")) continue;
+            Matcher m = FOREIGN.matcher(read(f));
+            if (m.find()) offenders.add(MAIN.relativize(f) + " imports " + m.group(2));
+        }
+        assertTrue(offenders.isEmpty(), "ImageJ and AWT belong in org.lagsim.ij and org.lagsim.plugins: " + offenders);
+    }
+
     @Test
     void packagesDoNotDependOnEachOtherInACircle() throws IOException {
         Map<String, Set<String>> uses = graph();
