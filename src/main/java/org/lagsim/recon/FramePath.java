@@ -270,7 +270,7 @@ final class FramePath {
         float[] otf = new float[wp * hp];
         for (int u = 0; u < wp; u++) {
             double fx = Spectra.frequency(u, wp) + dx / wp;
-            for (int v = 0; v < hp; v++) otf[v * wp + u] = (float) plan.weightedOtf(fx, Spectra.frequency(v, hp) + dy / hp, true);
+            for (int v = 0; v < hp; v++) otf[v * wp + u] = (float) plan.weightedOtf(fx, Spectra.frequency(v, hp) + dy / hp);
         }
         return otf;
     }
@@ -280,7 +280,7 @@ final class FramePath {
         int halfRaw = wp / 2;
         float[] otf = new float[(hp + 1) * (halfRaw + 1)];
         for (int gv = -hp / 2; gv <= hp / 2; gv++)
-            for (int u = 0; u <= halfRaw; u++) otf[(gv + hp / 2) * (halfRaw + 1) + u] = (float) plan.weightedOtf(u / (double) wp, gv / (double) hp, false);
+            for (int u = 0; u <= halfRaw; u++) otf[(gv + hp / 2) * (halfRaw + 1) + u] = (float) plan.weightedOtf(u / (double) wp, gv / (double) hp);
         return otf;
     }
 

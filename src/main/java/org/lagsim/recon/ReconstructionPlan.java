@@ -126,30 +126,17 @@ public final class ReconstructionPlan {
     }
 
     /**
-     * OTF used to weight a band at detection frequency (fx, fy) cycles/px: the detection OTF, times
-     * the optical-sectioning notch around the band's own origin when OTF attenuation is on. Both
-     * the zero order (shifted false) and the shifted bands are notched: the fringes of a 2-beam
-     * pattern reach through the whole depth, so a defocused layer's light is in the shifted bands
-     * too, near their own origin, with the contrast of the defocused OTF at the pattern frequency.
+     * OTF used to weight a band at detection frequency (fx, fy) cycles/px, measured from the band's
+     * own origin: {@link #bandWeight}, times the optical-sectioning notch when OTF attenuation is on.
+     * Every band is notched, the shifted ones too: the fringes of a 2-beam pattern reach through the
+     * whole depth, so a defocused layer's light is in the shifted bands near their own origin, with
+     * the contrast of the defocused OTF at the pattern frequency (ShiftedBandNotchTest).
      */
-    double weightedOtf(double fx, double fy, boolean shifted) {
+    double weightedOtf(double fx, double fy) { return weight(optics, filters, fx, fy); }
+
+    private static double weight(Optics optics, FilterSettings filters, double fx, double fy) {
         double o = bandWeight(optics, filters, fx, fy);
-        if (!filters.attenuation()) return o;
-        return shifted ? shiftedWeight(optics, filters, fx, fy, o) : zeroOrderWeight(optics, filters, fx, fy, o);
-    }
-
-    /** With attenuation, the zero order's weight at detection frequency (fx, fy) where its transfer is o: notched around 0. */
-    private static double zeroOrderWeight(Optics optics, FilterSettings filters, double fx, double fy, double o) {
-        return o == 0 ? 0 : o * notch(optics, filters, fx, fy);
-    }
-
-    /**
-     * With attenuation, a shifted band's weight at detection frequency (fx, fy) where its transfer
-     * is o: notched around the band's own origin, where a defocused layer's attenuated fringes put
-     * their light (ShiftedBandNotchTest).
-     */
-    private static double shiftedWeight(Optics optics, FilterSettings filters, double fx, double fy, double o) {
-        return o == 0 ? 0 : o * notch(optics, filters, fx, fy);
+        return o == 0 || !filters.attenuation() ? o : o * notch(optics, filters, fx, fy);
     }
 
     /**
@@ -207,20 +194,19 @@ public final class ReconstructionPlan {
 
     /**
      * Into sums: at output frequency (gx, gy), the sum over the bands of weight x transfer with the
-     * plan's weights (sums[0], zero order first) and without the notch (sums[1]).
+     * plan's weights (sums[0], zero order first) and, with attenuation, without the notch (sums[1]).
      */
     private static void bandSums(Optics optics, FilterSettings filters, IlluminationParameters params, double gx, double gy, double[] sums) {
         boolean att = filters.attenuation();
         int nA = params.nAngles();
-        double d = dataOtf(optics, filters, gx, gy), b = bandWeight(optics, filters, gx, gy);
-        double s = nA * (att ? zeroOrderWeight(optics, filters, gx, gy, b) : b) * d, s0 = nA * b * d;
+        double d = dataOtf(optics, filters, gx, gy);
+        double s = nA * weight(optics, filters, gx, gy) * d, s0 = att ? nA * bandWeight(optics, filters, gx, gy) * d : 0;
         for (int a = 0; a < nA; a++) {
             AngleParameters ap = params.angle(a);
             double px = gx + ap.kx(), py = gy + ap.ky(), mx = gx - ap.kx(), my = gy - ap.ky();
             double dp = dataOtf(optics, filters, px, py), dm = dataOtf(optics, filters, mx, my);
-            double bp = bandWeight(optics, filters, px, py), bm = bandWeight(optics, filters, mx, my);
-            s += (att ? shiftedWeight(optics, filters, px, py, bp) : bp) * dp + (att ? shiftedWeight(optics, filters, mx, my, bm) : bm) * dm;
-            s0 += bp * dp + bm * dm;
+            s += weight(optics, filters, px, py) * dp + weight(optics, filters, mx, my) * dm;
+            if (att) s0 += bandWeight(optics, filters, px, py) * dp + bandWeight(optics, filters, mx, my) * dm;
         }
         sums[0] = s;
         sums[1] = s0;
@@ -237,7 +223,7 @@ public final class ReconstructionPlan {
     public static double attenuationOverlap(Optics optics, IlluminationParameters params, FilterSettings filters) {
         if (!filters.attenuation()) return Double.NaN;
         double d = dataOtf(optics, filters, 0, 0);
-        double zero = params.nAngles() * zeroOrderWeight(optics, filters, 0, 0, d) * d;
+        double zero = params.nAngles() * weight(optics, filters, 0, 0) * d;
         double[] sums = new double[2];
         bandSums(optics, filters, params, 0, 0, sums);
         return sums[0] > 0 ? (sums[0] - zero) / sums[0] : 0;

@@ -57,7 +57,7 @@ final class ReferenceReconstruction {
             double mu = ap.modulation() / 2;
             for (int v = 0; v < hp; v++)
                 for (int u = 0; u < wp; u++) {
-                    double o = plan.weightedOtf(Spectra.frequency(u, wp) + dx / wp, Spectra.frequency(v, hp) + dy / hp, true);
+                    double o = plan.weightedOtf(Spectra.frequency(u, wp) + dx / wp, Spectra.frequency(v, hp) + dy / hp);
                     if (o == 0) continue;
                     int du = Fft2D.binOf(Fft2D.signedIndex(u, wp) - ix, w2), dv = Fft2D.binOf(Fft2D.signedIndex(v, hp) - iy, h2);
                     int s = 2 * (v * wp + u), t = 2 * (dv * w2 + du);
@@ -75,7 +75,7 @@ final class ReferenceReconstruction {
             }
         for (int v = 0; v < hp; v++)
             for (int u = 0; u < wp; u++) {
-                double o = plan.weightedOtf(Spectra.frequency(u, wp), Spectra.frequency(v, hp), false);
+                double o = plan.weightedOtf(Spectra.frequency(u, wp), Spectra.frequency(v, hp));
                 if (o == 0) continue;
                 int t = 2 * (Fft2D.binOf(Fft2D.signedIndex(v, hp), h2) * w2 + Fft2D.binOf(Fft2D.signedIndex(u, wp), w2));
                 spec[t] += o * zero[2 * (v * wp + u)];
