@@ -39,7 +39,7 @@ final class AngleFit {
     }
 
     private void refineOn(float[] band, double startX, double startY) {
-        double[] k = new KRefinement(sp.a2, sp.toDoubleGrid(sp.otfWeighted(band)), sp.n2, sp.m2).refine(startX, startY, sp.n, sp.m);
+        double[] k = new KRefinement(sp.a2, sp.otfWeighted(band), sp.n, sp.m).refine(startX, startY);
         kx = k[0];
         ky = k[1];
     }

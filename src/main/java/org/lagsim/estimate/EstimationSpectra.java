@@ -1,5 +1,6 @@
 package org.lagsim.estimate;
 
+import org.lagsim.fourier.DoubleGridInverse;
 import org.lagsim.fourier.Fft2D;
 import org.lagsim.fourier.Spectra;
 import org.lagsim.model.BandSeparation;
@@ -27,13 +28,19 @@ final class EstimationSpectra {
     final float[][] spec;      // windowed raw spectra, n x m complex
     final float[] otf;         // detection OTF on the raw grid
     final float[] c0;          // mean spectrum of all planes
-    final float[] a2;          // c0 * otf on the 2x grid, real space (refinement)
-    final float[] a2w;         // whitened c0 on the 2x grid, real space (coarse search)
+    final float[] a2;          // c0 * otf on the 2x grid, real image of 2n x 2m values (refinement; null when not asked for)
+    final float[] a2w;         // whitened c0 on the 2x grid, real space, interleaved complex (coarse search; null when not asked for)
     final float[] c0img;       // c0 in real space on the raw grid (the windowed mean image)
     final double noisePerBin;  // noise power per bin of one raw plane
     final double c0NoisePerBin; // noise power per bin of c0: includes the camera's fixed pattern, which averaging the planes does not reduce
 
+    /** Spectra for both the coarse search and the refinement. */
     EstimationSpectra(SimFrame frame, Optics optics, double background, int maxFieldPx) {
+        this(frame, optics, background, maxFieldPx, true, true);
+    }
+
+    /** @param search @param refine whether the coarse search's (a2w) and the refinement's (a2, c0img) 2x-grid zero order are made */
+    EstimationSpectra(SimFrame frame, Optics optics, double background, int maxFieldPx, boolean search, boolean refine) {
         this.frame = frame;
         this.optics = optics;
         cw = Math.min(frame.width(), maxFieldPx);
@@ -56,27 +63,58 @@ final class EstimationSpectra {
         for (float[] s : spec) for (int i = 0; i < c0.length; i++) c0[i] += s[i] / frame.nPlanes();
         noisePerBin = noiseFloor(spec);
         c0NoisePerBin = Math.max(noiseFloor(new float[][] {c0}), noisePerBin / frame.nPlanes());
-        // Both are spectra of real images, so one complex transform yields the two (as real and imaginary part).
-        float[][] pair = toDoubleGridPair(whitened(c0, c0NoisePerBin), otfWeighted(c0));
-        a2w = pair[0];
-        a2 = pair[1];
-        float[] img = c0.clone();
-        Fft2D.of(n, m).inverse(img);
-        c0img = img;
+        if (search && refine) {
+            // Both are spectra of real images, so one complex transform yields the two (as real and imaginary part).
+            float[][] pair = toDoubleGridPair(whitened(c0, c0NoisePerBin), otfWeighted(c0));
+            a2w = pair[0];
+            a2 = pair[1];
+        } else if (search) {
+            a2w = DoubleGridInverse.inverse(whitened(c0, c0NoisePerBin), n, m);
+            a2 = null;
+        } else {
+            a2w = null;
+            a2 = refine ? realPart(DoubleGridInverse.inverse(otfWeighted(c0), n, m)) : null;
+        }
+        if (refine) {
+            float[] img = c0.clone();
+            Fft2D.of(n, m).inverse(img);
+            c0img = img;
+        } else {
+            c0img = null;
+        }
     }
 
-    /** Background-subtracted, windowed (so the field's borders don't streak the spectrum) raw spectra. */
+    private static float[] realPart(float[] c) {
+        float[] r = new float[c.length / 2];
+        for (int i = 0; i < r.length; i++) r[i] = c[2 * i];
+        return r;
+    }
+
+    /**
+     * Background-subtracted, windowed (so the field's borders don't streak the spectrum) raw
+     * spectra; two real planes per complex transform (as real and imaginary part).
+     */
     private float[][] transformPlanes(double background) {
         float[] win = Spectra.edgeWindow(cw, ch);
-        float[][] out = new float[frame.nPlanes()][];
-        IntStream.range(0, frame.nPlanes()).parallel().forEach(i -> {
-            float[] src = frame.plane(i);
+        int planes = frame.nPlanes();
+        float[][] out = new float[planes][];
+        IntStream.range(0, (planes + 1) / 2).parallel().forEach(t -> {
+            int i = 2 * t;
             float[] c = new float[2 * n * m];
-            for (int y = 0; y < ch; y++)
-                for (int x = 0; x < cw; x++)
-                    c[2 * (y * n + x)] = (float) ((src[(y + y0) * frame.width() + x + x0] - background) * win[y * cw + x]);
+            for (int part = 0; part < 2 && i + part < planes; part++) {
+                float[] src = frame.plane(i + part);
+                for (int y = 0; y < ch; y++)
+                    for (int x = 0; x < cw; x++)
+                        c[2 * (y * n + x) + part] = (float) ((src[(y + y0) * frame.width() + x + x0] - background) * win[y * cw + x]);
+            }
             Fft2D.of(n, m).forward(c);
-            out[i] = c;
+            if (i + 1 < planes) {
+                float[][] two = Spectra.splitPair(c, n, m);
+                out[i] = two[0];
+                out[i + 1] = two[1];
+            } else {
+                out[i] = c;
+            }
         });
         return out;
     }
@@ -122,7 +160,7 @@ final class EstimationSpectra {
         return out;
     }
 
-    /** Inverse transforms of two Hermitian spectra (of real images) on the 2x grid with one FFT. */
+    /** Inverse transforms of two Hermitian spectra (of real images) on the 2x grid with one FFT: x interleaved complex, y real only. */
     private float[][] toDoubleGridPair(float[] x, float[] y) {
         float[] c = new float[x.length];
         for (int i = 0; i < x.length / 2; i++) {
@@ -130,19 +168,15 @@ final class EstimationSpectra {
             c[2 * i + 1] = x[2 * i + 1] + y[2 * i];
         }
         float[] p = toDoubleGrid(c);
-        float[] a = new float[p.length], b = new float[p.length];
-        for (int i = 0; i < p.length / 2; i++) {
+        float[] a = new float[p.length], b = new float[p.length / 2];
+        for (int i = 0; i < b.length; i++) {
             a[2 * i] = p[2 * i];
-            b[2 * i] = p[2 * i + 1];
+            b[i] = p[2 * i + 1];
         }
         return new float[][] {a, b};
     }
 
-    float[] toDoubleGrid(float[] rawSpec) {
-        float[] p = Spectra.zeroPadToDouble(rawSpec, n, m);
-        Fft2D.of(n2, m2).inverse(p);
-        return p;
-    }
+    float[] toDoubleGrid(float[] rawSpec) { return DoubleGridInverse.inverse(rawSpec, n, m); }
 
     /** The +1 band of an angle separated with these phases (still carrying m/2 and the angle's brightness). */
     float[] plusBand(int angle, BandSeparation sep) {

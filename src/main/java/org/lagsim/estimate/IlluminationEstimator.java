@@ -9,6 +9,7 @@ import org.lagsim.optics.Optics;
 import java.util.ArrayList;
 import java.util.Collections;
 import java.util.List;
+import java.util.concurrent.ForkJoinTask;
 import java.util.stream.IntStream;
 
 /**
@@ -25,6 +26,23 @@ public final class IlluminationEstimator {
     static final int COARSE_FIELD_PX = 256;
 
     private IlluminationEstimator() {}
+
+    /** The task's result; its own exception when it failed (join would wrap one thrown on another thread). */
+    private static <T> T joined(ForkJoinTask<T> task) {
+        try {
+            return task.join();
+        } catch (RuntimeException e) {
+            if (e.getCause() instanceof RuntimeException && e.getCause().getClass() == e.getClass()) throw (RuntimeException) e.getCause();
+            throw e;
+        }
+    }
+
+    /** The coarse search of all angles on these spectra and the joint choice of one peak per angle. */
+    private static JointSelection.Choice search(EstimationSpectra coarse, EstimationSettings settings, List<String> notes) {
+        CorrelationMap[] maps = new CorrelationMap[coarse.nA];
+        IntStream.range(0, coarse.nA).parallel().forEach(a -> maps[a] = new CorrelationMap(coarse, a, settings));
+        return JointSelection.choose(maps, notes);
+    }
 
     /**
      * @param background camera offset subtracted from every pixel first
@@ -43,16 +61,23 @@ public final class IlluminationEstimator {
      */
     public static EstimationResult estimateDetailed(SimFrame frame, Optics optics, double background, EstimationSettings settings) {
         FrameCheck.check(frame);
-        EstimationSpectra sp = new EstimationSpectra(frame, optics, background, settings.maxFieldPx());
         // The coarse search needs no more than a COARSE_FIELD_PX field to place the peak within a
         // fraction of that field's bin, and the refinement moves it from there on the whole field.
-        EstimationSpectra coarse = Math.max(sp.cw, sp.ch) <= COARSE_FIELD_PX ? sp
-                : new EstimationSpectra(frame, optics, background, Math.min(settings.maxFieldPx(), COARSE_FIELD_PX));
-        int nA = sp.nA;
-        CorrelationMap[] maps = new CorrelationMap[nA];
-        IntStream.range(0, nA).parallel().forEach(a -> maps[a] = new CorrelationMap(coarse, a, settings));
+        boolean separateCoarse = Math.min(frame.width(), settings.maxFieldPx()) > COARSE_FIELD_PX
+                || Math.min(frame.height(), settings.maxFieldPx()) > COARSE_FIELD_PX;
         List<String> notes = Collections.synchronizedList(new ArrayList<>());
-        JointSelection.Choice choice = JointSelection.choose(maps, notes);
+        JointSelection.Choice choice;
+        EstimationSpectra sp;
+        if (separateCoarse) {
+            // The coarse search and the whole field's spectra do not depend on each other: one core each.
+            ForkJoinTask<EstimationSpectra> fine = ForkJoinTask.adapt(() -> new EstimationSpectra(frame, optics, background, settings.maxFieldPx(), false, true)).fork();
+            choice = search(new EstimationSpectra(frame, optics, background, Math.min(settings.maxFieldPx(), COARSE_FIELD_PX), true, false), settings, notes);
+            sp = joined(fine);
+        } else {
+            sp = new EstimationSpectra(frame, optics, background, settings.maxFieldPx());
+            choice = search(sp, settings, notes);
+        }
+        int nA = sp.nA;
         PeakCandidate[] chosen = choice.peaks;
         AngleFit[] fits = new AngleFit[nA];
         IntStream.range(0, nA).parallel().forEach(a -> fits[a] = new AngleFit(sp, a, chosen[a], settings.perImagePhases()));

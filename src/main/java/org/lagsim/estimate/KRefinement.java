@@ -1,5 +1,7 @@
 package org.lagsim.estimate;
 
+import org.lagsim.fourier.DoubleGridInverse;
+
 /**
  * Refines a pattern vector to sub-bin accuracy by maximising |correlation| of the OTF-weighted
  * bands with axis-wise parabolas on log magnitude, shrinking the step. The real-space product of
@@ -12,17 +14,25 @@ final class KRefinement {
     /** Block size (2x-grid pixels) of the demodulated correlation. */
     private static final int BLOCK = 4;
 
-    private final int n2, bw, bh;
-    private final float[] q;  // conj(a) * b on the 2x grid
-    private float[] blocks;   // demodulated product summed over blocks
-    private double k0x, k0y;  // demodulation frequency
+    private final int n, m, n2, bw, bh;
+    private final float[] a2;   // the zero order's band on the 2x grid, real image
+    private final float[] band; // the other band's raw-grid spectrum
+    private float[] blocks;     // demodulated product summed over blocks
+    private double k0x, k0y;    // demodulation frequency
 
-    /** @param a2 @param b2 the two bands in real space on the 2x grid (n2 x m2 complex) */
-    KRefinement(float[] a2, float[] b2, int n2, int m2) {
-        this.n2 = n2;
-        q = product(a2, b2);
+    /**
+     * @param a2 the real image of one band on the 2x grid (2n x 2m values)
+     * @param band the other band's spectrum on the raw grid (n x m complex); it is brought to the
+     *             2x grid strip by strip while the product is summed, never stored there
+     */
+    KRefinement(float[] a2, float[] band, int n, int m) {
+        this.n = n;
+        this.m = m;
+        this.a2 = a2;
+        this.band = band;
+        n2 = 2 * n;
         bw = n2 / BLOCK;
-        bh = m2 / BLOCK;
+        bh = 2 * m / BLOCK;
     }
 
     /** conj(a) * b, element by element. */
@@ -36,8 +46,8 @@ final class KRefinement {
         return q;
     }
 
-    /** The k near (kx, ky) where the correlation peaks, in cycles per raw pixel; n, m the raw transform size. */
-    double[] refine(double kx, double ky, int n, int m) {
+    /** The k near (kx, ky) where the correlation peaks, in cycles per raw pixel. */
+    double[] refine(double kx, double ky) {
         demodulate(kx, ky);
         double c = Math.log(corrMag(kx, ky) + 1e-30);
         // Block sums make a trial cheap, so each step size is iterated to convergence.
@@ -65,18 +75,24 @@ final class KRefinement {
         blocks = new float[2 * bw * bh];
         float[] exr = new float[n2], exi = new float[n2];
         for (int j = 0; j < n2; j++) { double ph = -Math.PI * fx * j; exr[j] = (float) Math.cos(ph); exi[j] = (float) Math.sin(ph); }
-        for (int i = 0; i < bh * BLOCK; i++) {
-            double ph = -Math.PI * fy * i;
-            float cr = (float) Math.cos(ph), ci = (float) Math.sin(ph);
-            int base = 2 * i * n2, brow = 2 * (i / BLOCK) * bw;
-            for (int j = 0; j < bw * BLOCK; j++) {
-                float a = q[base + 2 * j], b = q[base + 2 * j + 1];
-                float er = exr[j] * cr - exi[j] * ci, ei = exr[j] * ci + exi[j] * cr;
-                int t = brow + 2 * (j / BLOCK);
-                blocks[t] += a * er - b * ei;
-                blocks[t + 1] += a * ei + b * er;
+        // Strips are whole blocks high, so each block is summed by one thread in the same order.
+        DoubleGridInverse.inverse(band, n, m, (y0, count, b) -> {
+            for (int r = 0; r < count; r++) {
+                int i = y0 + r;
+                if (i >= bh * BLOCK) break;
+                double ph = -Math.PI * fy * i;
+                float cr = (float) Math.cos(ph), ci = (float) Math.sin(ph);
+                int base = r * 2 * n2, abase = i * n2, brow = 2 * (i / BLOCK) * bw;
+                for (int j = 0; j < bw * BLOCK; j++) {
+                    float av = a2[abase + j];
+                    float qa = av * b[base + 2 * j], qb = av * b[base + 2 * j + 1]; // conj(a) b, a real
+                    float er = exr[j] * cr - exi[j] * ci, ei = exr[j] * ci + exi[j] * cr;
+                    int t = brow + 2 * (j / BLOCK);
+                    blocks[t] += qa * er - qb * ei;
+                    blocks[t + 1] += qa * ei + qb * er;
+                }
             }
-        }
+        });
     }
 
     /** |sum over the 2x grid of q(x) exp(-2 pi i k.x)|, x in raw pixels, from the block sums. */

@@ -3,6 +3,8 @@ package org.lagsim.estimate;
 import org.lagsim.fourier.Fft2D;
 import org.lagsim.fourier.Spectra;
 
+import java.util.stream.IntStream;
+
 /**
  * What the phase and modulation fits compare the data with: the zero-order spectrum moved to +k
  * (C0(f - k)) and the +1 and -1 bands it predicts through the OTF, with the frequencies where both
@@ -55,41 +57,57 @@ final class ZeroOrderTemplates {
         minus = new float[2 * nm];
         weight = new float[nm];
         double axisX = 1.0 / sp.cw, axisY = 1.0 / sp.ch;
-        for (int v = 0; v < m; v++) {
+        // OTF at f - k for every bin; the OTF at f + k is the one at the mirrored bin -f (the OTF is even).
+        double[] hmAll = new double[nm];
+        IntStream.range(0, m).parallel().forEach(v -> {
             double fy = Spectra.frequency(v, m);
-            int sRow = Fft2D.binOf(v - iy, m) * n;
-            for (int u = 0; u < n; u++) {
-                int s = 2 * (sRow + Fft2D.binOf(u - ix, n));
-                int i = v * n + u;
-                c0k[2 * i] = shifted[s];
-                c0k[2 * i + 1] = shifted[s + 1];
-                double fx = Spectra.frequency(u, n);
-                double hm = sp.optics.otf(fx - kx, fy - ky);  // OTF at f - k
-                double h0 = sp.otf[i];
-                // Near the camera's Nyquist frequency the raw data are aliased when the OTF reaches past it.
-                boolean aliased = Math.max(Math.abs(fx), Math.abs(fy)) > ALIAS_GUARD;
-                boolean onAxis = Math.abs(fx - kx) < axisX || Math.abs(fy - ky) < axisY;
-                wk[i] = hm > OTF_MASK && h0 > OTF_MASK && !aliased && !onAxis ? (float) hm : 0f;
-                if (h0 <= OTF_MASK || aliased) continue;
-                double hp = sp.optics.otf(fx + kx, fy + ky);
-                double w = 1;
-                boolean any = false;
-                if (hm > OTF_MASK) {
-                    plus[2 * i] = (float) (h0 * c0k[2 * i] / hm);
-                    plus[2 * i + 1] = (float) (h0 * c0k[2 * i + 1] / hm);
-                    w *= hm * hm;
-                    any = true;
-                }
-                if (hp > OTF_MASK) {
-                    // C0(f + k) = conj(C0(-f - k)), read from the moved spectrum at -f.
-                    int mi = 2 * (Fft2D.binOf(-(Fft2D.signedIndex(v, m)) - iy, m) * n + Fft2D.binOf(-(Fft2D.signedIndex(u, n)) - ix, n));
-                    minus[2 * i] = (float) (h0 * shifted[mi] / hp);
-                    minus[2 * i + 1] = (float) (-h0 * shifted[mi + 1] / hp);
-                    w *= hp * hp;
-                    any = true;
-                }
-                weight[i] = any ? (float) w : 0f;
+            for (int u = 0; u < n; u++) hmAll[v * n + u] = sp.optics.otf(Spectra.frequency(u, n) - kx, fy - ky);
+        });
+        // Columns of f - k and of -f - k, once for all rows.
+        int[] colShift = new int[n], colMirror = new int[n];
+        for (int u = 0; u < n; u++) {
+            colShift[u] = Fft2D.binOf(u - ix, n);
+            colMirror[u] = Fft2D.binOf(-(Fft2D.signedIndex(u, n)) - ix, n);
+        }
+        IntStream.range(0, m).parallel().forEach(v -> row(sp, v, iy, axisX, axisY, shifted, hmAll, colShift, colMirror));
+    }
+
+    private void row(EstimationSpectra sp, int v, int iy, double axisX, double axisY, float[] shifted, double[] hmAll, int[] colShift, int[] colMirror) {
+        int n = sp.n, m = sp.m;
+        double fy = Spectra.frequency(v, m);
+        int sRow = Fft2D.binOf(v - iy, m) * n;
+        int mirrorRow = (v == 0 ? 0 : m - v) * n, mRow = Fft2D.binOf(-(Fft2D.signedIndex(v, m)) - iy, m) * n;
+        for (int u = 0; u < n; u++) {
+            int s = 2 * (sRow + colShift[u]);
+            int i = v * n + u;
+            c0k[2 * i] = shifted[s];
+            c0k[2 * i + 1] = shifted[s + 1];
+            double fx = Spectra.frequency(u, n);
+            double hm = hmAll[i];  // OTF at f - k
+            double h0 = sp.otf[i];
+            // Near the camera's Nyquist frequency the raw data are aliased when the OTF reaches past it.
+            boolean aliased = Math.max(Math.abs(fx), Math.abs(fy)) > ALIAS_GUARD;
+            boolean onAxis = Math.abs(fx - kx) < axisX || Math.abs(fy - ky) < axisY;
+            wk[i] = hm > OTF_MASK && h0 > OTF_MASK && !aliased && !onAxis ? (float) hm : 0f;
+            if (h0 <= OTF_MASK || aliased) continue;
+            double hp = hmAll[mirrorRow + (u == 0 ? 0 : n - u)]; // OTF at f + k = OTF at -f - k
+            double w = 1;
+            boolean any = false;
+            if (hm > OTF_MASK) {
+                plus[2 * i] = (float) (h0 * c0k[2 * i] / hm);
+                plus[2 * i + 1] = (float) (h0 * c0k[2 * i + 1] / hm);
+                w *= hm * hm;
+                any = true;
             }
+            if (hp > OTF_MASK) {
+                // C0(f + k) = conj(C0(-f - k)), read from the moved spectrum at -f.
+                int mi = 2 * (mRow + colMirror[u]);
+                minus[2 * i] = (float) (h0 * shifted[mi] / hp);
+                minus[2 * i + 1] = (float) (-h0 * shifted[mi + 1] / hp);
+                w *= hp * hp;
+                any = true;
+            }
+            weight[i] = any ? (float) w : 0f;
         }
     }
 }

@@ -29,6 +29,26 @@ public final class Spectra {
         return t;
     }
 
+    /**
+     * The spectra X and Y of two real images from the spectrum Z of x + i y (w x h, interleaved):
+     * X(f) = (Z(f) + conj Z(-f)) / 2, Y(f) = (Z(f) - conj Z(-f)) / 2i.
+     */
+    public static float[][] splitPair(float[] z, int w, int h) {
+        float[] x = new float[z.length], y = new float[z.length];
+        for (int v = 0; v < h; v++) {
+            int mv = (h - v) % h;
+            for (int u = 0; u < w; u++) {
+                int i = 2 * (v * w + u), j = 2 * (mv * w + (w - u) % w);
+                float zr = z[i], zi = z[i + 1], cr = z[j], ci = -z[j + 1];
+                x[i] = 0.5f * (zr + cr);
+                x[i + 1] = 0.5f * (zi + ci);
+                y[i] = 0.5f * (zi - ci);
+                y[i + 1] = -0.5f * (zr - cr);
+            }
+        }
+        return new float[][] {x, y};
+    }
+
     /** Frequency of bin i of an axis of n bins, in cycles per sample. */
     public static double frequency(int i, int n) { return (double) Fft2D.signedIndex(i, n) / n; }
 
