@@ -4,6 +4,7 @@ import org.lagsim.model.AngleParameters;
 import org.lagsim.model.BandSeparation;
 
 import java.util.Arrays;
+import java.util.stream.IntStream;
 
 /**
  * The phase of each raw image of one angle: each image (minus its zero order) is fitted, by least
@@ -36,18 +37,21 @@ final class PhaseFit {
             float[] s = sp.spec[angle * nP + p];
             for (int i = 0; i < 2 * nm; i++) zeroOrder[i] += s[i] / nP;
         }
+        double[] sums = templateSums();
         for (int iter = 0; iter < 3; iter++) {
             double sigma = 0;
+            double[][] r = new double[nP][];
+            IntStream.range(0, nP).parallel().forEach(p -> r[p] = imagePhase(sp.spec[angle * nP + p], zeroOrder, sums));
             for (int p = 0; p < nP; p++) {
-                double[] r = imagePhase(sp.spec[angle * nP + p], zeroOrder);
-                ph[p] = r[0];
-                sigma = Math.max(sigma, r[1]);
+                ph[p] = r[p][0];
+                sigma = Math.max(sigma, r[p][1]);
             }
             double[] eq = equidistantFit(ph);
             double tolerance = Math.max(EQUIDISTANT_TOLERANCE, 3 * sigma);
             // Even then, keep them only if they separate the bands better: the +1 band must then
             // match the zero order moved to k more closely than with equidistant steps.
             if (!perImagePhases || !separable(ph) || maxDeviation(ph, eq) < tolerance || bandMatch(eq) >= bandMatch(ph)) ph = eq;
+            if (iter == 2) break; // the zero order for a next round is not needed
             BandSeparation sep = BandSeparation.forPhases(ph);
             Arrays.fill(zeroOrder, 0f);
             for (int p = 0; p < nP; p++) {
@@ -59,17 +63,13 @@ final class PhaseFit {
         return ph;
     }
 
-    /**
-     * Phase of one raw image and its uncertainty: least-squares fit of (image - zero order) = z P + w M
-     * over the frequencies where the templates exist, with z = (m/2) e^{i phi} and w = (m/2) e^{-i phi}.
-     */
-    private double[] imagePhase(float[] s, float[] zeroOrder) {
+    /** The sums of the image fit that depend on the templates only: app, amm, w2pp, w2mm, apmR, apmI. */
+    private double[] templateSums() {
         float[] tp = t.plus, tm = t.minus, wt = t.weight;
-        double app = 0, amm = 0, apmR = 0, apmI = 0, bpR = 0, bpI = 0, bmR = 0, bmI = 0, w2pp = 0, w2mm = 0;
+        double app = 0, amm = 0, apmR = 0, apmI = 0, w2pp = 0, w2mm = 0;
         for (int i = 0; i < wt.length; i++) {
             double w = wt[i];
             if (w == 0) continue;
-            double xr = s[2 * i] - zeroOrder[2 * i], xi = s[2 * i + 1] - zeroOrder[2 * i + 1];
             double pr = tp[2 * i], pi = tp[2 * i + 1], mr = tm[2 * i], mi = tm[2 * i + 1];
             app += w * (pr * pr + pi * pi);
             amm += w * (mr * mr + mi * mi);
@@ -77,6 +77,23 @@ final class PhaseFit {
             w2mm += w * w * (mr * mr + mi * mi);
             apmR += w * (pr * mr + pi * mi);   // conj(p) m
             apmI += w * (pr * mi - pi * mr);
+        }
+        return new double[] {app, amm, w2pp, w2mm, apmR, apmI};
+    }
+
+    /**
+     * Phase of one raw image and its uncertainty: least-squares fit of (image - zero order) = z P + w M
+     * over the frequencies where the templates exist, with z = (m/2) e^{i phi} and w = (m/2) e^{-i phi}.
+     */
+    private double[] imagePhase(float[] s, float[] zeroOrder, double[] sums) {
+        float[] tp = t.plus, tm = t.minus, wt = t.weight;
+        double app = sums[0], amm = sums[1], w2pp = sums[2], w2mm = sums[3], apmR = sums[4], apmI = sums[5];
+        double bpR = 0, bpI = 0, bmR = 0, bmI = 0;
+        for (int i = 0; i < wt.length; i++) {
+            double w = wt[i];
+            if (w == 0) continue;
+            double xr = s[2 * i] - zeroOrder[2 * i], xi = s[2 * i + 1] - zeroOrder[2 * i + 1];
+            double pr = tp[2 * i], pi = tp[2 * i + 1], mr = tm[2 * i], mi = tm[2 * i + 1];
             bpR += w * (pr * xr + pi * xi);    // conj(p) x
             bpI += w * (pr * xi - pi * xr);
             bmR += w * (mr * xr + mi * xi);    // conj(m) x
