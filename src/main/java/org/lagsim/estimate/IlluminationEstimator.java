@@ -9,7 +9,9 @@ import org.lagsim.optics.Optics;
 import java.util.ArrayList;
 import java.util.Collections;
 import java.util.List;
+import java.util.concurrent.ForkJoinPool;
 import java.util.concurrent.ForkJoinTask;
+import java.util.function.IntConsumer;
 import java.util.stream.IntStream;
 
 /**
@@ -35,6 +37,33 @@ public final class IlluminationEstimator {
             if (e.getCause() instanceof RuntimeException && e.getCause().getClass() == e.getClass()) throw (RuntimeException) e.getCause();
             throw e;
         }
+    }
+
+    /**
+     * Runs the task for every angle at once. With fewer cores than angles (3 angles on 2 cores)
+     * a pool of one thread per angle shares the cores among all angles until all are done, where
+     * splitting the angles among the cores would leave one core idle while the last angle runs
+     * (each angle's steps are a chain, only partly parallel inside).
+     */
+    private static void perAngle(int nA, IntConsumer task) {
+        if (nA <= Runtime.getRuntime().availableProcessors()) {
+            IntStream.range(0, nA).parallel().forEach(task);
+            return;
+        }
+        List<ForkJoinTask<?>> tasks = new ArrayList<>();
+        for (int a = 0; a < nA; a++) {
+            int angle = a;
+            tasks.add(AnglePool.POOL.submit(() -> task.accept(angle)));
+        }
+        for (ForkJoinTask<?> t : tasks) joined(t);
+    }
+
+    /**
+     * One thread more than cores, kept (its threads keep their FFT plans, which a new thread would
+     * build again). Its threads are daemons, as in every ForkJoinPool.
+     */
+    private static final class AnglePool {
+        static final ForkJoinPool POOL = new ForkJoinPool(Runtime.getRuntime().availableProcessors() + 1);
     }
 
     /** The coarse search of all angles on these spectra and the joint choice of one peak per angle. */
@@ -80,7 +109,7 @@ public final class IlluminationEstimator {
         int nA = sp.nA;
         PeakCandidate[] chosen = choice.peaks;
         AngleFit[] fits = new AngleFit[nA];
-        IntStream.range(0, nA).parallel().forEach(a -> fits[a] = new AngleFit(sp, a, chosen[a], settings.perImagePhases()));
+        perAngle(nA, a -> fits[a] = new AngleFit(sp, a, chosen[a], settings.perImagePhases()));
         List<AngleParameters> out = new ArrayList<>();
         double[] contrast = new double[nA], score = new double[nA], modulation = new double[nA];
         String[] failure = new String[nA];
