@@ -63,18 +63,11 @@ final class EstimationSpectra {
         for (float[] s : spec) for (int i = 0; i < c0.length; i++) c0[i] += s[i] / frame.nPlanes();
         noisePerBin = noiseFloor(spec);
         c0NoisePerBin = Math.max(noiseFloor(new float[][] {c0}), noisePerBin / frame.nPlanes());
-        if (search && refine) {
-            // Both are spectra of real images, so one complex transform yields the two (as real and imaginary part).
-            float[][] pair = toDoubleGridPair(whitened(c0, c0NoisePerBin), otfWeighted(c0));
-            a2w = pair[0];
-            a2 = pair[1];
-        } else if (search) {
-            a2w = DoubleGridInverse.inverse(whitened(c0, c0NoisePerBin), n, m);
-            a2 = null;
-        } else {
-            a2w = null;
-            a2 = refine ? realPart(DoubleGridInverse.inverse(otfWeighted(c0), n, m)) : null;
-        }
+        // Two transforms, not one for the pair (as real and imaginary part): the OTF-weighted zero
+        // order is orders of magnitude larger than the whitened one, whose image would drown in
+        // the other's rounding errors (and in its Nyquist bins, which are not Hermitian once padded).
+        a2w = search ? DoubleGridInverse.inverse(whitened(c0, c0NoisePerBin), n, m) : null;
+        a2 = refine ? realPart(DoubleGridInverse.inverse(otfWeighted(c0), n, m)) : null;
         if (refine) {
             float[] img = c0.clone();
             Fft2D.of(n, m).inverse(img);
@@ -158,22 +151,6 @@ final class EstimationSpectra {
         float[] out = new float[s.length];
         for (int i = 0; i < n * m; i++) { out[2 * i] = s[2 * i] * otf[i]; out[2 * i + 1] = s[2 * i + 1] * otf[i]; }
         return out;
-    }
-
-    /** Inverse transforms of two Hermitian spectra (of real images) on the 2x grid with one FFT: x interleaved complex, y real only. */
-    private float[][] toDoubleGridPair(float[] x, float[] y) {
-        float[] c = new float[x.length];
-        for (int i = 0; i < x.length / 2; i++) {
-            c[2 * i] = x[2 * i] - y[2 * i + 1];      // X + iY
-            c[2 * i + 1] = x[2 * i + 1] + y[2 * i];
-        }
-        float[] p = toDoubleGrid(c);
-        float[] a = new float[p.length], b = new float[p.length / 2];
-        for (int i = 0; i < b.length; i++) {
-            a[2 * i] = p[2 * i];
-            b[i] = p[2 * i + 1];
-        }
-        return new float[][] {a, b};
     }
 
     float[] toDoubleGrid(float[] rawSpec) { return DoubleGridInverse.inverse(rawSpec, n, m); }
