@@ -100,7 +100,9 @@ final class ReconstructCommand implements Command {
                                     int threads, boolean widefieldFallback) throws CliException, IOException {
         int ef = CommonOptions.estimationFrame(p, raw);
         SimFrame full = raw.frame(ef);
-        CameraLayout.Parts parts = CommonOptions.cameraLayout(p).cut(raw.width(), raw.height(), Widefield.sum(full));
+        CameraLayout layout = CommonOptions.cameraLayout(p);
+        // The widefield image only serves to find an Optosplit's gap.
+        CameraLayout.Parts parts = layout.cut(raw.width(), raw.height(), layout.findsGap() ? Widefield.sum(full) : null);
         int nC = parts.regions().size();
         List<Optics> optics = CommonOptions.optics(p, raw.pixelNm(), nC);
         if (nC > 1) {
@@ -143,13 +145,25 @@ final class ReconstructCommand implements Command {
             out.println(alignment.describe());
         }
         ChannelAlignment align = alignment;
-        long t1 = System.nanoTime(), cpu1 = Measure.processCpuNanos();
+        // The CPU clock is read before the wall clock starts: its first reading loads the management classes (about 30 ms
+        // in a fresh process), which is no work on the frames.
+        long cpu1 = Measure.processCpuNanos(), t1 = System.nanoTime();
         OutputFile.write(output, out, tmp -> {
             try (TiffStackWriter w = new TiffStackWriter(tmp, ow, oh, nC, 1, raw.frames, pixelNm, info.toString())) {
                 FramePipeline.run(raw.frames, threads, new FramePipeline.Reader() {
-                    @Override public SimFrame read(int i) throws IOException { return raw.frame(i); }
+                    /** The estimation frame, read and checked already: handed on once instead of read again. */
+                    private SimFrame estimationFrame = full;
 
-                    @Override public SimFrame read(int i, SimFrame done) throws IOException { return raw.frame(i, done); }
+                    @Override public SimFrame read(int i) throws IOException { return read(i, null); }
+
+                    @Override public SimFrame read(int i, SimFrame done) throws IOException {
+                        if (i == ef && estimationFrame != null) {
+                            SimFrame f = estimationFrame;
+                            estimationFrame = null;
+                            return f;
+                        }
+                        return raw.frame(i, done);
+                    }
                 }, (i, f) -> {
                     float[][] channels = new float[nC][];
                     for (int c = 0; c < nC; c++) channels[c] = plans[c].reconstruct(nC > 1 ? parts.cut(f, c) : f, bg[c]);

@@ -9,6 +9,7 @@ import org.lagsim.model.SimFrame;
 import org.lagsim.optics.Optics;
 
 import java.lang.ref.SoftReference;
+import java.util.stream.IntStream;
 
 /**
  * Everything that depends only on the field size, optics, illumination parameters and filter
@@ -110,7 +111,7 @@ public final class ReconstructionPlan {
                 apo[sv * qw + su] = r >= 1 ? 0 : Math.pow(1 - r, exponent);
             }
         }
-        for (int v = 0; v < h2; v++) {
+        IntStream.range(0, h2).parallel().forEach(v -> {
             int qv = Math.abs(Fft2D.signedIndex(v, h2)) * qw;
             for (int u = 0; u < w2; u++) {
                 double a = apo[qv + Math.abs(Fft2D.signedIndex(u, w2))];
@@ -121,7 +122,7 @@ public final class ReconstructionPlan {
                 else f = den[i] > 0 ? unit * a * den0[i] / ((double) den[i] * (den0[i] + w2p)) : 0;
                 outputFilter[i] = (float) f;
             }
-        }
+        });
         return outputFilter;
     }
 
@@ -179,8 +180,9 @@ public final class ReconstructionPlan {
     private float[][] denominators() {
         boolean att = filters.attenuation();
         float[] den = new float[w2 * h2], den0 = att ? new float[w2 * h2] : null;
-        double[] sums = new double[2];
-        for (int v = 0; v < h2; v++) {
+        // Every value depends on its own frequency only: rows in parallel give the same table.
+        IntStream.range(0, h2).parallel().forEach(v -> {
+            double[] sums = new double[2];
             double gy = Fft2D.signedIndex(v, h2) / (double) hp;
             for (int u = 0; u < w2; u++) {
                 double gx = Fft2D.signedIndex(u, w2) / (double) wp;
@@ -188,7 +190,7 @@ public final class ReconstructionPlan {
                 den[v * w2 + u] = (float) sums[0];
                 if (att) den0[v * w2 + u] = (float) sums[1];
             }
-        }
+        });
         return new float[][] {den, den0};
     }
 
