@@ -241,24 +241,34 @@ final class Benchmark implements Command {
             TiffIO.writeFloat(one, s.framePlanes(0), s.width(), s.height(), o.pixelNm());
             ParametersJson.write(params, o, paramsFile.toPath());
             String na = String.valueOf(o.na()), em = String.valueOf(o.emissionNm()), bg = String.valueOf(s.cameraOffset());
-            double[] perFrame = new double[reps], estimate = new double[reps], widefield = new double[reps];
-            for (int i = 0; i < reps; i++) {
-                perFrame[i] = FreshProcesses.run("reconstruct", "--input", raw.getPath(), "--output", new File(dir, "out.tif").getPath(),
-                        "--na", na, "--emission", em, "--background", bg, "--params-in", paramsFile.getPath(), "--threads", "2").perFrameMs();
-                estimate[i] = FreshProcesses.run("estimate", "--input", one.getPath(), "--na", na, "--emission", em, "--background", bg).wallMs;
-                widefield[i] = FreshProcesses.run("widefield", "--input", one.getPath(), "--output", new File(dir, "wf.tif").getPath()).wallMs;
-            }
-            Measure.Times pf = new Measure.Times(perFrame), te = new Measure.Times(estimate), tw = new Measure.Times(widefield);
-            double[] diff = new double[reps];
-            for (int i = 0; i < reps; i++) diff[i] = estimate[i] - widefield[i];
-            Measure.Times td = new Measure.Times(diff);
-            out.println(line("fresh process: " + n + "-frame series, per frame, 2 thr", 512, pf));
-            out.println(line("fresh process: estimate run", 512, te));
-            out.println(line("fresh process: widefield run", 512, tw));
-            out.println(line("fresh process: estimation (estimate - widefield)", 512, td));
+            String[] recon = {"reconstruct", "--input", raw.getPath(), "--output", new File(dir, "out.tif").getPath(),
+                    "--na", na, "--emission", em, "--background", bg, "--params-in", paramsFile.getPath(), "--threads", "2"};
+            String[] estimate = {"estimate", "--input", one.getPath(), "--na", na, "--emission", em, "--background", bg};
+            String[] widefield = {"widefield", "--input", one.getPath(), "--output", new File(dir, "wf.tif").getPath()};
             double warmFrame = warm("Wiener out per frame, 2 threads"), warmEst = warm("estimation");
-            if (!Double.isNaN(warmFrame)) target("fresh process vs warm, Wiener out per 512 px frame (x)", pf.median() / warmFrame, 1.5, "x");
-            if (!Double.isNaN(warmEst)) target("fresh process vs warm, estimation 512 px (x)", td.median() / warmEst, 2, "x");
+            for (boolean quick : new boolean[] {false, true}) {
+                List<String> jvm = quick ? FreshProcesses.QUICK_START : Arrays.asList();
+                String how = quick ? "fresh process (quick start): " : "fresh process: ";
+                double[] perFrame = new double[reps], wall = new double[reps], est = new double[reps], wf = new double[reps], diff = new double[reps];
+                for (int i = 0; i < reps; i++) {
+                    FreshProcesses.Run r = FreshProcesses.run(jvm, recon);
+                    perFrame[i] = r.perFrameMs();
+                    wall[i] = r.wallMs;
+                    est[i] = FreshProcesses.run(jvm, estimate).wallMs;
+                    wf[i] = FreshProcesses.run(jvm, widefield).wallMs;
+                    diff[i] = est[i] - wf[i];
+                }
+                Measure.Times pf = new Measure.Times(perFrame), td = new Measure.Times(diff);
+                out.println(line(how + n + "-frame series, per frame, 2 thr", 512, pf));
+                out.println(line(how + n + "-frame series, whole run", 512, new Measure.Times(wall)));
+                out.println(line(how + "estimate run", 512, new Measure.Times(est)));
+                out.println(line(how + "widefield run", 512, new Measure.Times(wf)));
+                out.println(line(how + "estimation (estimate - widefield)", 512, td));
+                String which = quick ? " (quick start)" : "";
+                if (!Double.isNaN(warmFrame))
+                    target("fresh process" + which + " vs warm, Wiener out per 512 px frame (x)", pf.median() / warmFrame, 1.5, "x");
+                if (!Double.isNaN(warmEst)) target("fresh process" + which + " vs warm, estimation 512 px (x)", td.median() / warmEst, 2, "x");
+            }
         } finally {
             File[] files = dir.listFiles();
             if (files != null) for (File f : files) Files.deleteIfExists(f.toPath());

@@ -38,11 +38,22 @@ final class FreshProcesses {
         }
     }
 
-    /** Runs the command line with these arguments in a new JVM with this JVM's class path. */
-    static Run run(String... args) throws CliException, IOException {
-        List<String> cmd = new ArrayList<>(Arrays.asList(
-                new File(System.getProperty("java.home"), "bin/java").getPath(), "-Djava.awt.headless=true",
-                "-cp", System.getProperty("java.class.path"), Main.class.getName()));
+    /**
+     * The JVM options scripts/lagsim passes for a process that does a bounded amount of work: only
+     * the fast compiler (C1), which compiles in a fraction of the time C2 takes on two cores, and the
+     * serial collector. Keep in step with the script (QuickStartScriptTest checks).
+     */
+    static final List<String> QUICK_START = Arrays.asList("-XX:TieredStopAtLevel=1", "-XX:+UseSerialGC");
+
+    /** Runs the command line with these arguments in a new JVM with this JVM's class path and default options. */
+    static Run run(String... args) throws CliException, IOException { return run(Arrays.asList(), args); }
+
+    /** As {@link #run(String...)}, with these JVM options. */
+    static Run run(List<String> jvmOptions, String... args) throws CliException, IOException {
+        List<String> cmd = new ArrayList<>();
+        cmd.add(new File(System.getProperty("java.home"), "bin/java").getPath());
+        cmd.addAll(jvmOptions);
+        cmd.addAll(Arrays.asList("-Djava.awt.headless=true", "-cp", System.getProperty("java.class.path"), Main.class.getName()));
         cmd.addAll(Arrays.asList(args));
         ProcessBuilder pb = new ProcessBuilder(cmd).redirectErrorStream(true);
         long t0 = System.nanoTime();
