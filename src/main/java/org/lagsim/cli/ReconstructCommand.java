@@ -28,6 +28,8 @@ import java.io.PrintStream;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
+import java.util.Queue;
+import java.util.concurrent.ConcurrentLinkedQueue;
 import java.util.concurrent.ExecutionException;
 import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
@@ -145,6 +147,9 @@ final class ReconstructCommand implements Command {
             out.println(alignment.describe());
         }
         ChannelAlignment align = alignment;
+        // Results already written take the next frames' results (every channel is ow x oh): a series then allocates
+        // no 4 MB array per 512 px frame, which in a fresh process is also fresh memory the system must zero.
+        Queue<float[]> written = new ConcurrentLinkedQueue<>();
         // The CPU clock is read before the wall clock starts: its first reading loads the management classes (about 30 ms
         // in a fresh process), which is no work on the frames.
         long cpu1 = Measure.processCpuNanos(), t1 = System.nanoTime();
@@ -166,11 +171,19 @@ final class ReconstructCommand implements Command {
                     }
                 }, (i, f) -> {
                     float[][] channels = new float[nC][];
-                    for (int c = 0; c < nC; c++) channels[c] = plans[c].reconstruct(nC > 1 ? parts.cut(f, c) : f, bg[c]);
+                    for (int c = 0; c < nC; c++) {
+                        float[] image = written.poll();
+                        if (image == null) image = new float[ow * oh];
+                        plans[c].reconstruct(nC > 1 ? parts.cut(f, c) : f, bg[c], image);
+                        channels[c] = image;
+                    }
                     if (align != null) align.apply(channels, ow, oh, pixelNm);
                     return channels;
                 }, (i, channels) -> {
-                    for (float[] image : channels) w.write(image);
+                    for (float[] image : channels) {
+                        w.write(image);
+                        written.offer(image);
+                    }
                 }, i -> "frame " + (i + 1), null, Cancellation.NEVER);
             }
         });
