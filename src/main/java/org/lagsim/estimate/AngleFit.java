@@ -12,21 +12,23 @@ final class AngleFit {
     private final EstimationSpectra sp;
     private final int angle;
     private final boolean perImagePhases;
+    private final ModelBand model;
+    private float[] modelBand; // the +1 band modelled at the current k
     double kx, ky;
     double[] phases;
     /** Measured modulation, not clamped (NaN when there was no signal to fit). */
     double modulation;
-    private float[] template; // +1 band predicted from the zero order moved to k
 
-    AngleFit(EstimationSpectra sp, int angle, PeakCandidate start, boolean perImagePhases) {
+    AngleFit(EstimationSpectra sp, ModelBand model, int angle, PeakCandidate start, boolean perImagePhases) {
         this.sp = sp;
         this.angle = angle;
         this.perImagePhases = perImagePhases;
+        this.model = model;
         double[] nominal = AngleParameters.equidistantPhases(0, sp.nP);
         refineOn(sp.plusBand(angle, BandSeparation.forPhases(nominal)), start.kx, start.ky);
         fitPhasesAndModulation();
         double k1x = kx, k1y = ky;
-        float[] template1 = template;
+        float[] band1 = modelBand;
         // Steps that are not the nominal ones leak the other bands into the nominal +1 band:
         // refine k again on the band separated with the fitted phases.
         if (maxStepDeviation(nominal) > 0.05) {
@@ -34,7 +36,7 @@ final class AngleFit {
             // A refinement that wanders off by more than half a bin found a neighbouring ripple, not the peak.
             if (Math.hypot((kx - k1x) * sp.cw, (ky - k1y) * sp.ch) > 0.5) { kx = k1x; ky = k1y; }
         }
-        removeRefinementBias(k1x, k1y, template1);
+        removeRefinementBias(k1x, k1y, band1);
         fitPhasesAndModulation();
     }
 
@@ -59,8 +61,8 @@ final class AngleFit {
     }
 
     private void fitPhasesAndModulation() {
-        ZeroOrderTemplates t = new ZeroOrderTemplates(sp, kx, ky);
-        template = t.plus;
+        ZeroOrderTemplates t = new ZeroOrderTemplates(sp, model, kx, ky);
+        modelBand = t.band;
         double[] ph = new PhaseFit(sp, angle, t).fit(perImagePhases);
         ModulationFit mf = new ModulationFit(sp, angle, ph, t);
         for (int p = 0; p < ph.length; p++) ph[p] += mf.phaseOffset;

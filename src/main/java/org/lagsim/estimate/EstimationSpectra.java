@@ -29,7 +29,6 @@ final class EstimationSpectra {
     final float[] c0;          // mean spectrum of all planes
     final float[] a2;          // c0 * otf on the 2x grid, real space (refinement)
     final float[] a2w;         // whitened c0 on the 2x grid, real space (coarse search)
-    final float[] c0img;       // c0 in real space on the raw grid (the windowed mean image)
     final double noisePerBin;  // noise power per bin of one raw plane
     final double c0NoisePerBin; // noise power per bin of c0: includes the camera's fixed pattern, which averaging the planes does not reduce
 
@@ -60,9 +59,6 @@ final class EstimationSpectra {
         float[][] pair = toDoubleGridPair(whitened(c0, c0NoisePerBin), otfWeighted(c0));
         a2w = pair[0];
         a2 = pair[1];
-        float[] img = c0.clone();
-        Fft2D.of(n, m).inverse(img);
-        c0img = img;
     }
 
     /** Background-subtracted, windowed (so the field's borders don't streak the spectrum) raw spectra. */

@@ -55,7 +55,8 @@ public final class IlluminationEstimator {
         JointSelection.Choice choice = JointSelection.choose(maps, notes);
         PeakCandidate[] chosen = choice.peaks;
         AngleFit[] fits = new AngleFit[nA];
-        IntStream.range(0, nA).parallel().forEach(a -> fits[a] = new AngleFit(sp, a, chosen[a], settings.perImagePhases()));
+        ModelBand model = new ModelBand(sp, background);
+        IntStream.range(0, nA).parallel().forEach(a -> fits[a] = new AngleFit(sp, model, a, chosen[a], settings.perImagePhases()));
         List<AngleParameters> out = new ArrayList<>();
         double[] contrast = new double[nA], score = new double[nA], modulation = new double[nA];
         String[] failure = new String[nA];

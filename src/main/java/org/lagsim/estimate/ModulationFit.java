@@ -4,8 +4,8 @@ import org.lagsim.model.BandSeparation;
 
 /**
  * Modulation depth and the common phase offset of one angle: least-squares fit of the +1 band
- * (separated with the fitted phases, seen through the OTF at f - k) against the zero order moved
- * to k (seen through the OTF at f), with the noise power of the template removed from the
+ * (separated with the fitted phases) against the band the zero order predicts at k (ModelBand),
+ * both seen through the OTF at f - k, with the noise power of the template removed from the
  * denominator. The template is the mean of all planes, so the fitted amplitude is divided by the
  * angle's brightness relative to that mean: m is measured against the angle's own zero order and
  * an angle brighter than the others (polarisation optics) does not read as higher modulation.
@@ -20,7 +20,7 @@ final class ModulationFit {
         for (int i = 0; i < t.wk.length; i++) {
             if (t.wk[i] == 0) continue;
             double h0 = sp.otf[i], hs = t.wk[i];
-            double ar = t.c0k[2 * i] * h0, ai = t.c0k[2 * i + 1] * h0;   // model side: H(f) C0(f - k)
+            double ar = t.plus[2 * i] * hs, ai = t.plus[2 * i + 1] * hs;  // model side: the modelled band, through the OTF at f - k
             double br = plus[2 * i] * hs, bi = plus[2 * i + 1] * hs;     // data side: C+(f) H(f - k)
             nr += ar * br + ai * bi;
             ni += ar * bi - ai * br;

@@ -110,12 +110,12 @@ final class PhaseFit {
      */
     private double bandMatch(double[] ph) {
         float[] plus = sp.plusBand(angle, BandSeparation.forPhases(ph));
-        float[] wk = t.wk, c0k = t.c0k;
+        float[] wk = t.wk, model = t.plus;
         double nr = 0, ni = 0, mm = 0, dd = 0;
         for (int i = 0; i < wk.length; i++) {
             if (wk[i] == 0) continue;
             double br = plus[2 * i] * wk[i], bi = plus[2 * i + 1] * wk[i];
-            double ar = c0k[2 * i] * sp.otf[i], ai = c0k[2 * i + 1] * sp.otf[i];
+            double ar = model[2 * i] * wk[i], ai = model[2 * i + 1] * wk[i];
             nr += ar * br + ai * bi;
             ni += ar * bi - ai * br;
             mm += ar * ar + ai * ai;

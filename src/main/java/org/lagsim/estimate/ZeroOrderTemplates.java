@@ -4,10 +4,9 @@ import org.lagsim.fourier.Fft2D;
 import org.lagsim.fourier.Spectra;
 
 /**
- * What the phase and modulation fits compare the data with: the zero-order spectrum moved to +k
- * (C0(f - k)) and the +1 and -1 bands it predicts through the OTF, with the frequencies where both
- * OTFs are usable. The sub-bin part of k is a phase ramp on the windowed (hence border-free)
- * zero-order image before one raw-grid FFT, the whole-bin part an index offset.
+ * What the phase and modulation fits compare the data with: the +1 band a pattern at k would give
+ * (ModelBand: the object moved to +k, blurred and windowed like the data), the -1 band (its mirror
+ * image), and the frequencies where both OTFs are usable.
  */
 final class ZeroOrderTemplates {
     /** OTF values below this are left out of the fits. */
@@ -16,39 +15,22 @@ final class ZeroOrderTemplates {
     static final double ALIAS_GUARD = 0.46;
 
     final double kx, ky;
-    /** C0(f - k) on the raw grid. */
-    final float[] c0k;
+    /** The modelled +1 band at k, everywhere on the raw grid (the refinement-bias model). */
+    final float[] band;
     /**
      * OTF at f - k where both OTFs are usable, else 0 (the weight of the band comparison). Zero too
      * where f - k lies on an axis: a camera's row and column offsets put power there into the zero
      * order only, which would read as a lower modulation.
      */
     final float[] wk;
-    /** +1 and -1 bands predicted from the zero order moved by +k and -k, and their fit weights. */
+    /** +1 and -1 bands where their OTFs are usable (0 elsewhere), and the phase fit's weights. */
     final float[] plus, minus, weight;
 
-    ZeroOrderTemplates(EstimationSpectra sp, double kx, double ky) {
+    ZeroOrderTemplates(EstimationSpectra sp, ModelBand model, double kx, double ky) {
         this.kx = kx;
         this.ky = ky;
         int n = sp.n, m = sp.m, nm = n * m;
-        int ix = (int) Math.round(kx * n), iy = (int) Math.round(ky * m);
-        double dxb = kx * n - ix, dyb = ky * m - iy;
-        float[] shifted = sp.c0img.clone();
-        float[] exr = new float[n], exi = new float[n];
-        for (int j = 0; j < n; j++) { double ph = 2 * Math.PI * dxb * j / n; exr[j] = (float) Math.cos(ph); exi[j] = (float) Math.sin(ph); }
-        for (int i = 0; i < m; i++) {
-            double phy = 2 * Math.PI * dyb * i / m;
-            float cyr = (float) Math.cos(phy), cyi = (float) Math.sin(phy);
-            for (int j = 0; j < n; j++) {
-                float cr = exr[j] * cyr - exi[j] * cyi, ci = exr[j] * cyi + exi[j] * cyr;
-                int t = 2 * (i * n + j);
-                float re = shifted[t], im = shifted[t + 1];
-                shifted[t] = re * cr - im * ci;
-                shifted[t + 1] = re * ci + im * cr;
-            }
-        }
-        Fft2D.of(n, m).forward(shifted);
-        c0k = new float[2 * nm];
+        band = model.plusBand(kx, ky);
         wk = new float[nm];
         // Fitting the +1 and -1 band templates at once per image keeps the -1 band from biasing each image's phase.
         plus = new float[2 * nm];
@@ -57,12 +39,8 @@ final class ZeroOrderTemplates {
         double axisX = 1.0 / sp.cw, axisY = 1.0 / sp.ch;
         for (int v = 0; v < m; v++) {
             double fy = Spectra.frequency(v, m);
-            int sRow = Fft2D.binOf(v - iy, m) * n;
             for (int u = 0; u < n; u++) {
-                int s = 2 * (sRow + Fft2D.binOf(u - ix, n));
                 int i = v * n + u;
-                c0k[2 * i] = shifted[s];
-                c0k[2 * i + 1] = shifted[s + 1];
                 double fx = Spectra.frequency(u, n);
                 double hm = sp.optics.otf(fx - kx, fy - ky);  // OTF at f - k
                 double h0 = sp.otf[i];
@@ -75,16 +53,16 @@ final class ZeroOrderTemplates {
                 double w = 1;
                 boolean any = false;
                 if (hm > OTF_MASK) {
-                    plus[2 * i] = (float) (h0 * c0k[2 * i] / hm);
-                    plus[2 * i + 1] = (float) (h0 * c0k[2 * i + 1] / hm);
+                    plus[2 * i] = band[2 * i];
+                    plus[2 * i + 1] = band[2 * i + 1];
                     w *= hm * hm;
                     any = true;
                 }
                 if (hp > OTF_MASK) {
-                    // C0(f + k) = conj(C0(-f - k)), read from the moved spectrum at -f.
-                    int mi = 2 * (Fft2D.binOf(-(Fft2D.signedIndex(v, m)) - iy, m) * n + Fft2D.binOf(-(Fft2D.signedIndex(u, n)) - ix, n));
-                    minus[2 * i] = (float) (h0 * shifted[mi] / hp);
-                    minus[2 * i + 1] = (float) (-h0 * shifted[mi + 1] / hp);
+                    // The -1 band at f is the conjugate of the +1 band at -f.
+                    int mi = 2 * (Fft2D.binOf(-Fft2D.signedIndex(v, m), m) * n + Fft2D.binOf(-Fft2D.signedIndex(u, n), n));
+                    minus[2 * i] = band[mi];
+                    minus[2 * i + 1] = -band[mi + 1];
                     w *= hp * hp;
                     any = true;
                 }
