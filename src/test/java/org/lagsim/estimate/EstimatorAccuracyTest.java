@@ -27,9 +27,9 @@ class EstimatorAccuracyTest {
     /** Bounds are about 1.5x the errors measured over these seeds (printed, and quoted in docs/reconstruction.md). */
     @ParameterizedTest(name = "{0} {1}px, 20 seeds")
     @CsvSource({
-        "tirf100x, 128, 0.11, 0.16, 0.10, 0.25, 0.06", "tirf100x, 256, 0.045, 0.05, 0.03, 0.045, 0.015",
-        "water60x, 128, 0.04, 0.045, 0.02, 0.04, 0.015", "water60x, 256, 0.017, 0.018, 0.008, 0.009, 0.005",
-        "nyquist, 128, 0.062, 0.07, 0.042, 0.045, 0.025", "nyquist, 256, 0.021, 0.024, 0.012, 0.015, 0.008"})
+        "tirf100x, 128, 0.041, 0.056, 0.03, 0.058, 0.014", "tirf100x, 256, 0.011, 0.014, 0.008, 0.011, 0.0075",
+        "water60x, 128, 0.007, 0.0085, 0.011, 0.0125, 0.0075", "water60x, 256, 0.003, 0.0035, 0.0036, 0.0062, 0.006",
+        "nyquist, 128, 0.033, 0.036, 0.026, 0.043, 0.02", "nyquist, 256, 0.0083, 0.01, 0.008, 0.0114, 0.009"})
     void kAndPhaseErrorsOverManySeeds(String preset, int size, double p95Bins, double maxBins, double p95Phase, double maxPhase, double maxDm) {
         double[] dk = new double[3 * SEEDS], dph = new double[9 * SEEDS], dm = new double[3 * SEEDS];
         for (int seed = 0; seed < SEEDS; seed++) {
