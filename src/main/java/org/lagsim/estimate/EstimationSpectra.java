@@ -30,7 +30,6 @@ final class EstimationSpectra {
     final float[] c0;          // mean spectrum of all planes
     final float[] a2;          // c0 * otf on the 2x grid, real image of 2n x 2m values (refinement; null when not asked for)
     final float[] a2w;         // whitened c0 on the 2x grid, real space, interleaved complex (coarse search; null when not asked for)
-    final float[] c0img;       // c0 in real space on the raw grid (the windowed mean image)
     final double noisePerBin;  // noise power per bin of one raw plane
     final double c0NoisePerBin; // noise power per bin of c0: includes the camera's fixed pattern, which averaging the planes does not reduce
 
@@ -39,7 +38,7 @@ final class EstimationSpectra {
         this(frame, optics, background, maxFieldPx, true, true);
     }
 
-    /** @param search @param refine whether the coarse search's (a2w) and the refinement's (a2, c0img) 2x-grid zero order are made */
+    /** @param search @param refine whether the coarse search's (a2w) and the refinement's (a2) 2x-grid zero order are made */
     EstimationSpectra(SimFrame frame, Optics optics, double background, int maxFieldPx, boolean search, boolean refine) {
         this.frame = frame;
         this.optics = optics;
@@ -68,13 +67,6 @@ final class EstimationSpectra {
         // the other's rounding errors (and in its Nyquist bins, which are not Hermitian once padded).
         a2w = search ? DoubleGridInverse.inverse(whitened(c0, c0NoisePerBin), n, m) : null;
         a2 = refine ? realPart(DoubleGridInverse.inverse(otfWeighted(c0), n, m)) : null;
-        if (refine) {
-            float[] img = c0.clone();
-            Fft2D.of(n, m).inverse(img);
-            c0img = img;
-        } else {
-            c0img = null;
-        }
     }
 
     private static float[] realPart(float[] c) {

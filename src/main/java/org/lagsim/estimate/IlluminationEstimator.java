@@ -109,7 +109,8 @@ public final class IlluminationEstimator {
         int nA = sp.nA;
         PeakCandidate[] chosen = choice.peaks;
         AngleFit[] fits = new AngleFit[nA];
-        perAngle(nA, a -> fits[a] = new AngleFit(sp, a, chosen[a], settings.perImagePhases()));
+        ModelBand model = new ModelBand(sp, background);
+        perAngle(nA, a -> fits[a] = new AngleFit(sp, model, a, chosen[a], settings.perImagePhases()));
         List<AngleParameters> out = new ArrayList<>();
         double[] contrast = new double[nA], score = new double[nA], modulation = new double[nA];
         String[] failure = new String[nA];
