@@ -46,7 +46,7 @@ class DoubleGridInverseTest {
                 Fft2D.of(2 * n, 2 * m).inverse(ref);
                 double e = relativeError(DoubleGridInverse.inverse(spec, n, m), ref);
                 System.out.printf("%dx%d band %.1f: relative error %.2e%n", n, m, band, e);
-                assertTrue(e < 1e-6, n + "x" + m + " band " + band + ": relative error " + e);
+                assertTrue(e < 4e-7, n + "x" + m + " band " + band + ": relative error " + e);
             }
     }
 
@@ -67,6 +67,6 @@ class DoubleGridInverseTest {
         float[][] two = Spectra.splitPair(z, n, m);
         double ex = relativeError(two[0], x), ey = relativeError(two[1], y);
         System.out.printf("split: relative errors %.2e %.2e%n", ex, ey);
-        assertTrue(ex < 1e-6 && ey < 1e-6, "relative errors " + ex + ", " + ey);
+        assertTrue(ex < 4e-7 && ey < 4e-7, "relative errors " + ex + ", " + ey);
     }
 }
