@@ -90,14 +90,19 @@ final class ModelBand {
         }
         Fft2D.of(cw, ch).inverse(s);
         float[] out = new float[2 * sp.n * sp.m];
-        for (int y = 0; y < ch; y++)
+        // e^{2 pi i k.x} as the product of its x and y parts: cos and sin per row and column, not per pixel.
+        double[] rx = new double[cw], ix = new double[cw];
+        for (int x = 0; x < cw; x++) { rx[x] = Math.cos(2 * Math.PI * kx * x); ix[x] = Math.sin(2 * Math.PI * kx * x); }
+        for (int y = 0; y < ch; y++) {
+            double ry = Math.cos(2 * Math.PI * ky * y), iy = Math.sin(2 * Math.PI * ky * y);
             for (int x = 0; x < cw; x++) {
-                double ph = 2 * Math.PI * (kx * x + ky * y);
-                double cr = Math.cos(ph) * win[y * cw + x], ci = Math.sin(ph) * win[y * cw + x];
+                double w = win[y * cw + x];
+                double cr = (rx[x] * ry - ix[x] * iy) * w, ci = (rx[x] * iy + ix[x] * ry) * w;
                 int i = 2 * (y * cw + x), o = 2 * (y * sp.n + x);
                 out[o] = (float) (s[i] * cr - s[i + 1] * ci);
                 out[o + 1] = (float) (s[i] * ci + s[i + 1] * cr);
             }
+        }
         Fft2D.of(sp.n, sp.m).forward(out);
         return out;
     }
