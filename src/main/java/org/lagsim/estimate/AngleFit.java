@@ -13,7 +13,8 @@ final class AngleFit {
     private final int angle;
     private final boolean perImagePhases;
     private final ModelBand model;
-    private float[] modelBand; // the +1 band modelled at the current k
+    private float[] modelBand;   // the +1 band modelled at the current k
+    private float[] modelWeight; // where both OTFs are usable there, the OTF at f - k
     double kx, ky;
     double[] phases;
     /** Measured modulation, not clamped (NaN when there was no signal to fit). */
@@ -28,7 +29,7 @@ final class AngleFit {
         refineOn(sp.plusBand(angle, BandSeparation.forPhases(nominal)), start.kx, start.ky);
         fitPhasesAndModulation();
         double k1x = kx, k1y = ky;
-        float[] band1 = modelBand;
+        float[] band1 = modelBand, weight1 = modelWeight;
         // Steps that are not the nominal ones leak the other bands into the nominal +1 band:
         // refine k again on the band separated with the fitted phases.
         if (maxStepDeviation(nominal) > 0.05) {
@@ -36,7 +37,7 @@ final class AngleFit {
             // A refinement that wanders off by more than half a bin found a neighbouring ripple, not the peak.
             if (Math.hypot((kx - k1x) * sp.cw, (ky - k1y) * sp.ch) > 0.5) { kx = k1x; ky = k1y; }
         }
-        removeRefinementBias(k1x, k1y, band1);
+        removeRefinementBias(k1x, k1y, band1, weight1);
         fitPhasesAndModulation();
     }
 
@@ -48,21 +49,52 @@ final class AngleFit {
 
     /**
      * The correlation peak sits slightly off k because the overlap of the two bands' OTFs grows
-     * towards smaller |k|. Refining on a noise-free model band (the zero order moved to exactly tk)
-     * measures that offset near tk; subtracting it from the current k removes the bias.
+     * towards smaller |k|. Refining on the model band (the object moved to exactly tk, blurred and
+     * windowed like the data: ModelBand; it carries the mean image's noise, not the planes') measures
+     * that offset near tk; subtracting it from the current k removes the bias. The model is least
+     * exact for objects with a strongly periodic spectrum, whose leakage goes through the OTF ratio:
+     * there it can predict a bias the data do not have (0.2 bins on an 84 px line-pair target). So
+     * the correction is kept only when the data band matches the model band better at the corrected
+     * k than at the measured one.
      */
-    private void removeRefinementBias(double tkx, double tky, float[] modelBand) {
+    private void removeRefinementBias(double tkx, double tky, float[] modelBand, float[] weight) {
         double cx = kx, cy = ky;
         refineOn(modelBand, tkx, tky);
         double bx = kx - tkx, by = ky - tky;
         boolean small = Math.hypot(bx * sp.cw, by * sp.ch) <= 0.6; // a larger offset is not a bias: keep the measurement
-        kx = small ? cx - bx : cx;
-        ky = small ? cy - by : cy;
+        kx = cx;
+        ky = cy;
+        if (!small) return;
+        float[] data = sp.plusBand(angle, BandSeparation.forPhases(phases));
+        if (match(data, cx - bx, cy - by, weight) > match(data, cx, cy, weight)) {
+            kx = cx - bx;
+            ky = cy - by;
+        }
+    }
+
+    /**
+     * How much of the data band the model band at (tx, ty) explains: |<T, D>|^2 / <T, T>, both seen
+     * through these weights (the OTF at f - k where both OTFs are usable), which stay the same for
+     * the k values compared.
+     */
+    private double match(float[] data, double tx, double ty, float[] weight) {
+        float[] t = model.plusBand(tx, ty);
+        double nr = 0, ni = 0, tt = 0;
+        for (int i = 0; i < weight.length; i++) {
+            double w = weight[i];
+            if (w == 0) continue;
+            double w2 = w * w, ar = t[2 * i], ai = t[2 * i + 1], br = data[2 * i], bi = data[2 * i + 1];
+            nr += w2 * (ar * br + ai * bi);
+            ni += w2 * (ar * bi - ai * br);
+            tt += w2 * (ar * ar + ai * ai);
+        }
+        return tt > 0 ? (nr * nr + ni * ni) / tt : 0;
     }
 
     private void fitPhasesAndModulation() {
         ZeroOrderTemplates t = new ZeroOrderTemplates(sp, model, kx, ky);
         modelBand = t.band;
+        modelWeight = t.wk;
         double[] ph = new PhaseFit(sp, angle, t).fit(perImagePhases);
         ModulationFit mf = new ModulationFit(sp, angle, ph, t);
         for (int p = 0; p < ph.length; p++) ph[p] += mf.phaseOffset;

@@ -17,11 +17,10 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 /**
  * Acquisitions unlike the simulator's defaults, as other microscopes make them, each over three
  * seeds: every angle must be found with the right k (within 0.2 raw bins on 128 px fields, 0.13
- * measured at 150 photons with the NA 0.1 off; 0.5 on the 84 px line-pair target, where the
- * refinement-bias model is least exact: over seeds 1-10 with the three optics below the k error has
- * a median of 0.031-0.035 bins, a 90th percentile of 0.09-0.20 and a worst case of 0.37, at NA 0.1
- * low, seed 2),
- * and the modulation must be within 0.1 of the truth (0.07 on the 84 px line-pair target: 0.755-0.825
+ * measured at 150 photons with the NA 0.1 off; 0.25 on the 84 px line-pair target: over seeds 1-10
+ * with the three optics below the k error has a median of 0.022-0.027 bins and a worst case of
+ * 0.094-0.199; 0.37 before the refinement-bias correction had to improve the match to be kept),
+ * and the modulation must be within 0.1 of the truth (0.05 on the 84 px line-pair target: 0.770-0.825
  * measured for a true 0.8 over seeds 1-10; 0.63-0.78 before the modelled band of ModelBand).
  */
 class HardCasesTest {
@@ -61,10 +60,10 @@ class HardCasesTest {
             Optics o = s.optics(), given = new Optics(o.na() + naOff, o.emissionNm() + emissionOff, o.pixelNm());
             EstimationResult r = IlluminationEstimator.estimateDetailed(f, given, bg, EstimationSettings.DEFAULT);
             assertTrue(r.allFound(), name + ", seed " + seed + ": " + r.noPatternMessage());
-            double maxBins = s.width() < 100 ? 0.5 : 0.2;
+            double maxBins = s.width() < 100 ? 0.25 : 0.2;
             // The modulation depends on the OTF given, so it is checked with the true optics only.
             // One angle 1.3x brighter: each angle's m against its own planes, within 0.05 (0.94 / 0.72 / 0.73 against the mean of all planes).
-            double maxDm = naOff != 0 || emissionOff != 0 ? 1 : name.startsWith("line-pair") ? 0.07 : name.startsWith("one angle") ? 0.05 : 0.1;
+            double maxDm = naOff != 0 || emissionOff != 0 ? 1 : name.startsWith("line-pair") ? 0.05 : name.startsWith("one angle") ? 0.05 : 0.1;
             assertMatches(name + ", seed " + seed, s, r.parameters(), maxBins, maxDm);
         }
     }

@@ -66,10 +66,13 @@ class ModelBandTest {
         return (nr * nr + ni * ni) / (tt * dd);
     }
 
-    /** Bounds: 1.5x the largest mismatch (1 - match) measured over the seeds: 0.083 (TIRF, k beyond the cutoff: a thin overlap), 0.011, 0.011. */
+    /**
+     * Bounds: 1.5x the largest mismatch (1 - match) measured over the seeds, for the +1 band 0.083
+     * (TIRF, k beyond the cutoff: a thin overlap), 0.0073, 0.011, for the -1 band 0.086, 0.0078, 0.0115.
+     */
     @ParameterizedTest(name = "{0} {1} px")
-    @CsvSource({"tirf100x, 128, 0.875", "water60x, 128, 0.983", "nyquist, 256, 0.983"})
-    void atTheTrueKTheModelledBandMatchesTheDataBand(String preset, int size, double minMatch) {
+    @CsvSource({"tirf100x, 128, 0.875, 0.87", "water60x, 128, 0.989, 0.988", "nyquist, 256, 0.983, 0.983"})
+    void atTheTrueKTheModelledBandMatchesTheDataBand(String preset, int size, double minMatch, double minMinusMatch) {
         for (long seed = 1; seed <= 3; seed++) {
             SimulatedStack s = Simulator.simulate(SimulationSettings.preset(preset).size(size).peakPhotons(1e6).seed(seed).build());
             EstimationSpectra sp = new EstimationSpectra(s.frame(0), s.optics(), s.cameraOffset(), 512);
@@ -81,8 +84,24 @@ class ModelBandTest {
                 double atTruth = match(model.plusBand(t.kx(), t.ky()), data, where);
                 // A tenth of a bin off along k, the match must drop: the model resolves k, it is not just smooth.
                 double off = match(model.plusBand(t.kx() * (1 + 0.1 / (Math.hypot(t.kx(), t.ky()) * size)), t.ky() * (1 + 0.1 / (Math.hypot(t.kx(), t.ky()) * size))), data, where);
-                System.out.printf("%s %d px seed %d angle %d: match %.4f at the true k, %.4f a tenth of a bin out%n", preset, size, seed, a + 1, atTruth, off);
+                // The -1 band: its template against the band separated with the conjugate weights, where its OTF is usable.
+                ZeroOrderTemplates zt = new ZeroOrderTemplates(sp, model, t.kx(), t.ky());
+                BandSeparation sep = BandSeparation.forPhases(t.phases());
+                float[] minusData = new float[2 * sp.n * sp.m];
+                for (int p = 0; p < sp.nP; p++) {
+                    float[] sp1 = sp.spec[a * sp.nP + p];
+                    float cr = (float) sep.plusRe(p), ci = (float) -sep.plusIm(p);
+                    for (int i = 0; i < sp.n * sp.m; i++) {
+                        minusData[2 * i] += cr * sp1[2 * i] - ci * sp1[2 * i + 1];
+                        minusData[2 * i + 1] += cr * sp1[2 * i + 1] + ci * sp1[2 * i];
+                    }
+                }
+                float[] minusWhere = new float[sp.n * sp.m];
+                for (int i = 0; i < minusWhere.length; i++) minusWhere[i] = zt.minus[2 * i] != 0 || zt.minus[2 * i + 1] != 0 ? 1f : 0f;
+                double minusMatch = match(zt.minus, minusData, minusWhere);
+                System.out.printf("%s %d px seed %d angle %d: match %.4f at the true k, %.4f a tenth of a bin out; -1 band %.4f%n", preset, size, seed, a + 1, atTruth, off, minusMatch);
                 assertTrue(atTruth > minMatch, "match " + atTruth);
+                assertTrue(minusMatch > minMinusMatch, "-1 band match " + minusMatch);
                 assertTrue(off < atTruth, "the match should peak at the true k: " + off + " vs " + atTruth);
             }
         }
