@@ -98,6 +98,30 @@ class EstimatorAccuracyTest {
         assertMatches(s, est, 256, 0.15, 0.35, 0.25);
     }
 
+    /**
+     * At low light the template's own noise inflates the modulation fit's denominator: without its
+     * subtraction the modulation reads low (mean -0.034 at 100 photons, TIRF 128 px). Over 15 seeds
+     * the mean signed error must stay within 0.015 of zero (measured -0.005).
+     */
+    @org.junit.jupiter.api.Test
+    void theModulationIsNotBiasedLowAtLowLight() {
+        double sum = 0;
+        int count = 0;
+        for (int seed = 0; seed < 15; seed++) {
+            SimulatedStack s = Simulator.simulate(SimulationSettings.preset("tirf100x").size(128).peakPhotons(100).seed(300 + seed).build());
+            EstimationResult r = IlluminationEstimator.estimateDetailed(s.frame(0), s.optics(), s.cameraOffset(), EstimationSettings.DEFAULT);
+            for (int a = 0; a < 3; a++) {
+                if (!r.found(a)) continue;
+                sum += r.parameters().angle(a).modulation() - s.parameters().angle(a).modulation();
+                count++;
+            }
+        }
+        double mean = sum / count;
+        System.out.printf("TIRF 128 px, 100 photons, 15 seeds: %d angles found, mean modulation error %+.4f%n", count, mean);
+        assertTrue(count >= 36, "only " + count + " of 45 angles found");
+        assertTrue(Math.abs(mean) < 0.015, "mean modulation error " + mean);
+    }
+
     @ParameterizedTest(name = "non-equidistant phases {0}")
     @CsvSource({"tirf100x", "water60x"})
     void fitsEachImagesOwnPhaseWhenStepsAreNotEquidistant(String preset) {
