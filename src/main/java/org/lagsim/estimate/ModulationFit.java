@@ -25,6 +25,8 @@ final class ModulationFit {
             nr += ar * br + ai * bi;
             ni += ar * bi - ai * br;
             den += ar * ar + ai * ai;
+            // The model band is the zero order times H(f) / H(f - k), so its noise seen through
+            // H(f - k) is the zero order's noise times H(f)^2 (to 0.97-1.12 measured on pure noise).
             noise += h0 * h0;
         }
         den -= noise * sp.c0NoisePerBin;

@@ -7,8 +7,8 @@ import java.util.Arrays;
 
 /**
  * The phase of each raw image of one angle: each image (minus its zero order) is fitted, by least
- * squares, as z P + w M where P and M are the +1 and -1 bands predicted from the zero order moved to
- * +k and -k; z and conj(w) both estimate (m/2) e^{i phase}. Three rounds alternate this fit with a
+ * squares, as z P + w M where P and M are the +1 and -1 bands the zero order predicts at +k and -k
+ * (ModelBand); z and conj(w) both estimate (m/2) e^{i phase}. Three rounds alternate this fit with a
  * band separation that uses the fitted phases. Each image keeps its own phase only when the steps
  * differ from equidistant by more than the noise and those phases also separate the bands better;
  * otherwise the equidistant fit, which pools all images of the angle, is the more precise estimate.
@@ -46,7 +46,7 @@ final class PhaseFit {
             double[] eq = equidistantFit(ph);
             double tolerance = Math.max(EQUIDISTANT_TOLERANCE, 3 * sigma);
             // Even then, keep them only if they separate the bands better: the +1 band must then
-            // match the zero order moved to k more closely than with equidistant steps.
+            // match the modelled band more closely than with equidistant steps.
             if (!perImagePhases || !separable(ph) || maxDeviation(ph, eq) < tolerance || bandMatch(eq) >= bandMatch(ph)) ph = eq;
             BandSeparation sep = BandSeparation.forPhases(ph);
             Arrays.fill(zeroOrder, 0f);
@@ -105,8 +105,8 @@ final class PhaseFit {
     }
 
     /**
-     * Normalised match (0..1) of the +1 band separated with these phases, seen through the OTF
-     * at f - k, against the zero order moved to k, seen through the OTF at f.
+     * Normalised match (0..1) of the +1 band separated with these phases against the modelled band,
+     * both seen through the OTF at f - k.
      */
     private double bandMatch(double[] ph) {
         float[] plus = sp.plusBand(angle, BandSeparation.forPhases(ph));
