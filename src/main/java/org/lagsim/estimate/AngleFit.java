@@ -15,6 +15,9 @@ final class AngleFit {
     private final ModelBand model;
     private float[] modelBand;   // the +1 band modelled at the current k
     private float[] modelWeight; // where both OTFs are usable there, the OTF at f - k
+    // The last two modelled bands and their k: each costs two transforms, and the fits ask for the same k again.
+    private final double[][] bandK = new double[2][];
+    private final float[][] bands = new float[2][];
     double kx, ky;
     double[] phases;
     /** Measured modulation, not clamped (NaN when there was no signal to fit). */
@@ -30,6 +33,8 @@ final class AngleFit {
         fitPhasesAndModulation();
         double k1x = kx, k1y = ky;
         float[] band1 = modelBand, weight1 = modelWeight;
+        double[] phases1 = phases;
+        double modulation1 = modulation;
         // Steps that are not the nominal ones leak the other bands into the nominal +1 band:
         // refine k again on the band separated with the fitted phases.
         if (maxStepDeviation(nominal) > 0.05) {
@@ -38,7 +43,21 @@ final class AngleFit {
             if (Math.hypot((kx - k1x) * sp.cw, (ky - k1y) * sp.ch) > 0.5) { kx = k1x; ky = k1y; }
         }
         removeRefinementBias(k1x, k1y, band1, weight1);
-        fitPhasesAndModulation();
+        // The fit at k1 already holds when k came back there (the correction was not kept).
+        if (kx == k1x && ky == k1y) {
+            phases = phases1;
+            modulation = modulation1;
+        } else fitPhasesAndModulation();
+    }
+
+    /** The modelled +1 band at (tx, ty), from the last two made when one was made at exactly this k. */
+    private float[] bandAt(double tx, double ty) {
+        for (int i = 0; i < 2; i++) if (bandK[i] != null && bandK[i][0] == tx && bandK[i][1] == ty) return bands[i];
+        bandK[1] = bandK[0];
+        bands[1] = bands[0];
+        bandK[0] = new double[] {tx, ty};
+        bands[0] = model.plusBand(tx, ty);
+        return bands[0];
     }
 
     private void refineOn(float[] band, double startX, double startY) {
@@ -78,7 +97,7 @@ final class AngleFit {
      * the k values compared.
      */
     private double match(float[] data, double tx, double ty, float[] weight) {
-        float[] t = model.plusBand(tx, ty);
+        float[] t = bandAt(tx, ty);
         double nr = 0, ni = 0, tt = 0;
         for (int i = 0; i < weight.length; i++) {
             double w = weight[i];
@@ -92,7 +111,7 @@ final class AngleFit {
     }
 
     private void fitPhasesAndModulation() {
-        ZeroOrderTemplates t = new ZeroOrderTemplates(sp, model, kx, ky);
+        ZeroOrderTemplates t = new ZeroOrderTemplates(sp, bandAt(kx, ky), kx, ky);
         modelBand = t.band;
         modelWeight = t.wk;
         double[] ph = new PhaseFit(sp, angle, t).fit(perImagePhases);

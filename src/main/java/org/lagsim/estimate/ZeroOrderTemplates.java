@@ -26,11 +26,14 @@ final class ZeroOrderTemplates {
     /** +1 and -1 bands where their OTFs are usable (0 elsewhere), and the phase fit's weights. */
     final float[] plus, minus, weight;
 
-    ZeroOrderTemplates(EstimationSpectra sp, ModelBand model, double kx, double ky) {
+    ZeroOrderTemplates(EstimationSpectra sp, ModelBand model, double kx, double ky) { this(sp, model.plusBand(kx, ky), kx, ky); }
+
+    /** @param band the modelled +1 band at (kx, ky) (ModelBand.plusBand) */
+    ZeroOrderTemplates(EstimationSpectra sp, float[] band, double kx, double ky) {
         this.kx = kx;
         this.ky = ky;
         int n = sp.n, m = sp.m, nm = n * m;
-        band = model.plusBand(kx, ky);
+        this.band = band;
         wk = new float[nm];
         // Fitting the +1 and -1 band templates at once per image keeps the -1 band from biasing each image's phase.
         plus = new float[2 * nm];
