@@ -69,26 +69,24 @@ class HardCasesTest {
     }
 
     /**
-     * The 84 px line-pair target at high photon counts: there the object's own periodic spectrum,
-     * not noise, sets the floor of the correlation maps, and at 1e6 photons seed 2 the true peaks
-     * (contrast 3.4-3.9) are outscored by the object's (up to 6.2) in every angle. An angle may then
-     * be refused, but an angle that is found must have the right k: before, angle 1 was found at a
-     * k 9.9 bins off, "confirmed" only by the peaks it had itself predicted in angles 2 and 3, which
-     * were not found (k 10.8 and 26 bins off). At 1e4 photons all angles are found (k within 0.17 bins).
+     * The 84 px line-pair target at high photon counts, where the object's own periodic spectrum,
+     * not noise, sets the floor of the correlation maps. With the coarse search's whitened map
+     * broken (packed with the OTF-weighted zero order into one transform) the true peaks at 1e6
+     * photons, seed 2, scored below the object's in every angle and angle 1 was "found" 9.9 bins
+     * off; with the map fixed every angle is found, k within 0.050 bins (seeds 1-3, 1e4 and 1e6 photons; bound 0.075).
      */
     @ParameterizedTest(name = "{0} photons")
     @CsvSource({"1e4", "1e6"})
-    void theLinePairTargetAtHighPhotonCountsGivesTheRightPatternOrARefusal(double photons) {
+    void theLinePairTargetAtHighPhotonCountsGivesTheRightPattern(double photons) {
         for (long seed = 1; seed <= 3; seed++) {
             SimulatedStack s = Simulator.simulate(hard("line-pair target, 84 px").peakPhotons(photons).seed(seed).build());
             EstimationResult r = IlluminationEstimator.estimateDetailed(s.frame(0), s.optics(), s.cameraOffset(), EstimationSettings.DEFAULT);
-            if (photons <= 1e4) assertTrue(r.allFound(), "seed " + seed + ": " + r.noPatternMessage());
+            assertTrue(r.allFound(), "seed " + seed + ": " + r.noPatternMessage());
             for (int a = 0; a < s.nAngles(); a++) {
-                if (!r.found(a)) continue;
                 AngleParameters t = s.parameters().angle(a), e = r.parameters().angle(a);
                 double sign = Math.signum(t.kx() * e.kx() + t.ky() * e.ky());
                 double dk = Math.hypot((sign * e.kx() - t.kx()) * s.width(), (sign * e.ky() - t.ky()) * s.height());
-                assertTrue(dk < 0.25, photons + " photons, seed " + seed + ", angle " + (a + 1) + ": found, but k is " + dk + " bins off\n  true " + t + "\n  estimated " + e);
+                assertTrue(dk < 0.075, photons + " photons, seed " + seed + ", angle " + (a + 1) + ": found, but k is " + dk + " bins off\n  true " + t + "\n  estimated " + e);
             }
         }
     }
