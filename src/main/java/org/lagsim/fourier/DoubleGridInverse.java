@@ -3,7 +3,6 @@ package org.lagsim.fourier;
 import org.jtransforms.fft.FloatFFT_1D;
 
 import java.util.Arrays;
-import java.util.HashMap;
 import java.util.Map;
 import java.util.stream.IntStream;
 
@@ -25,7 +24,8 @@ public final class DoubleGridInverse {
         void rows(int y0, int count, float[] buf);
     }
 
-    private static final ThreadLocal<Map<Integer, FloatFFT_1D>> PLANS = ThreadLocal.withInitial(HashMap::new);
+    /** Per-thread 1D plans, the most recent sizes only (a long Fiji session sees many sizes). */
+    private static final ThreadLocal<Map<Integer, FloatFFT_1D>> PLANS = ThreadLocal.withInitial(Fft2D::recentSizes);
 
     private DoubleGridInverse() {}
 

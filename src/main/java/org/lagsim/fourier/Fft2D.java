@@ -19,12 +19,17 @@ public final class Fft2D {
     /** Sizes whose plans a thread keeps: a long Fiji session sees many image sizes, its threads live on. */
     private static final int SIZES_KEPT = 8;
 
-    private static final ThreadLocal<Map<Long, Fft2D>> CACHE = ThreadLocal.withInitial(() -> new LinkedHashMap<Long, Fft2D>(16, 0.75f, true) {
-        private static final long serialVersionUID = 1L;
+    private static final ThreadLocal<Map<Long, Fft2D>> CACHE = ThreadLocal.withInitial(Fft2D::recentSizes);
 
-        @Override
-        protected boolean removeEldestEntry(Map.Entry<Long, Fft2D> eldest) { return size() > SIZES_KEPT; }
-    });
+    /** A map that keeps the SIZES_KEPT most recently used entries (per-thread plan caches of a long session). */
+    static <K, V> Map<K, V> recentSizes() {
+        return new LinkedHashMap<K, V>(16, 0.75f, true) {
+            private static final long serialVersionUID = 1L;
+
+            @Override
+            protected boolean removeEldestEntry(Map.Entry<K, V> eldest) { return size() > SIZES_KEPT; }
+        };
+    }
 
     /**
      * Makes JTransforms single-threaded with a daemon pool, for a process of our own that
