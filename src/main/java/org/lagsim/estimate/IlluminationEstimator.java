@@ -97,19 +97,23 @@ public final class IlluminationEstimator {
         List<String> notes = Collections.synchronizedList(new ArrayList<>());
         JointSelection.Choice choice;
         EstimationSpectra sp;
+        ModelBand model;
         if (separateCoarse) {
-            // The coarse search and the whole field's spectra do not depend on each other: one core each.
-            ForkJoinTask<EstimationSpectra> fine = ForkJoinTask.adapt(() -> new EstimationSpectra(frame, optics, background, settings.maxFieldPx(), false, true)).fork();
+            // The coarse search and the whole field's spectra (with the model band's tables) do not depend on each other: one core each.
+            ForkJoinTask<ModelBand> fine = ForkJoinTask.adapt(() -> new ModelBand(new EstimationSpectra(frame, optics, background, settings.maxFieldPx(), false, true), background)).fork();
             choice = search(new EstimationSpectra(frame, optics, background, Math.min(settings.maxFieldPx(), COARSE_FIELD_PX), true, false), settings, notes);
-            sp = joined(fine);
+            model = joined(fine);
+            sp = model.spectra();
         } else {
             sp = new EstimationSpectra(frame, optics, background, settings.maxFieldPx());
+            EstimationSpectra whole = sp;
+            ForkJoinTask<ModelBand> tables = ForkJoinTask.adapt(() -> new ModelBand(whole, background)).fork();
             choice = search(sp, settings, notes);
+            model = joined(tables);
         }
         int nA = sp.nA;
         PeakCandidate[] chosen = choice.peaks;
         AngleFit[] fits = new AngleFit[nA];
-        ModelBand model = new ModelBand(sp, background);
         perAngle(nA, a -> fits[a] = new AngleFit(sp, model, a, chosen[a], settings.perImagePhases()));
         List<AngleParameters> out = new ArrayList<>();
         double[] contrast = new double[nA], score = new double[nA], modulation = new double[nA];

@@ -38,9 +38,13 @@ final class ModelBand {
         p = periodicSpectrum(mean, cw, ch);
         win = Spectra.edgeWindow(cw, ch);
         h = new float[cw * ch];
-        for (int v = 0; v < ch; v++)
+        java.util.stream.IntStream.range(0, ch).parallel().forEach(v -> {
             for (int u = 0; u < cw; u++) h[v * cw + u] = (float) sp.optics.otf(Spectra.frequency(u, cw), Spectra.frequency(v, ch));
+        });
     }
+
+    /** The estimation spectra this model belongs to. */
+    EstimationSpectra spectra() { return sp; }
 
     /**
      * The spectrum (w x h, interleaved) of the periodic part of a real w x h image: the image's
@@ -61,11 +65,13 @@ final class ModelBand {
         }
         Fft2D.of(w, h).forward(c);
         Fft2D.of(w, h).forward(b);
+        double[] cx = new double[w];
+        for (int u = 0; u < w; u++) cx[u] = 2 * Math.cos(2 * Math.PI * u / w);
         for (int v = 0; v < h; v++) {
             double cy = 2 * Math.cos(2 * Math.PI * v / h);
             for (int u = 0; u < w; u++) {
                 if (u == 0 && v == 0) continue;
-                double den = 2 * Math.cos(2 * Math.PI * u / w) + cy - 4;
+                double den = cx[u] + cy - 4;
                 int i = 2 * (v * w + u);
                 c[i] -= (float) (b[i] / den);
                 c[i + 1] -= (float) (b[i + 1] / den);

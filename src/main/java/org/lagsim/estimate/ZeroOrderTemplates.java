@@ -3,6 +3,8 @@ package org.lagsim.estimate;
 import org.lagsim.fourier.Fft2D;
 import org.lagsim.fourier.Spectra;
 
+import java.util.stream.IntStream;
+
 /**
  * What the phase and modulation fits compare the data with: the +1 band a pattern at k would give
  * (ModelBand: the object moved to +k, blurred and windowed like the data), the -1 band (its mirror
@@ -40,19 +42,27 @@ final class ZeroOrderTemplates {
         minus = new float[2 * nm];
         weight = new float[nm];
         double axisX = 1.0 / sp.cw, axisY = 1.0 / sp.ch;
-        for (int v = 0; v < m; v++) {
+        // OTF at f - k everywhere; at f + k it is the same at -f (the OTF is even), read from the mirrored bin.
+        float[] hmAll = new float[nm];
+        IntStream.range(0, m).parallel().forEach(v -> {
             double fy = Spectra.frequency(v, m);
+            for (int u = 0; u < n; u++) hmAll[v * n + u] = (float) sp.optics.otf(Spectra.frequency(u, n) - kx, fy - ky);
+        });
+        IntStream.range(0, m).parallel().forEach(v -> {
+            double fy = Spectra.frequency(v, m);
+            int mirrorRow = Fft2D.binOf(-Fft2D.signedIndex(v, m), m) * n;
             for (int u = 0; u < n; u++) {
                 int i = v * n + u;
                 double fx = Spectra.frequency(u, n);
-                double hm = sp.optics.otf(fx - kx, fy - ky);  // OTF at f - k
+                double hm = hmAll[i];
                 double h0 = sp.otf[i];
                 // Near the camera's Nyquist frequency the raw data are aliased when the OTF reaches past it.
                 boolean aliased = Math.max(Math.abs(fx), Math.abs(fy)) > ALIAS_GUARD;
                 boolean onAxis = Math.abs(fx - kx) < axisX || Math.abs(fy - ky) < axisY;
                 wk[i] = hm > OTF_MASK && h0 > OTF_MASK && !aliased && !onAxis ? (float) hm : 0f;
                 if (h0 <= OTF_MASK || aliased) continue;
-                double hp = sp.optics.otf(fx + kx, fy + ky);
+                int mirror = mirrorRow + Fft2D.binOf(-Fft2D.signedIndex(u, n), n);
+                double hp = hmAll[mirror];
                 double w = 1;
                 boolean any = false;
                 if (hm > OTF_MASK) {
@@ -63,14 +73,13 @@ final class ZeroOrderTemplates {
                 }
                 if (hp > OTF_MASK) {
                     // The -1 band at f is the conjugate of the +1 band at -f.
-                    int mi = 2 * (Fft2D.binOf(-Fft2D.signedIndex(v, m), m) * n + Fft2D.binOf(-Fft2D.signedIndex(u, n), n));
-                    minus[2 * i] = band[mi];
-                    minus[2 * i + 1] = -band[mi + 1];
+                    minus[2 * i] = band[2 * mirror];
+                    minus[2 * i + 1] = -band[2 * mirror + 1];
                     w *= hp * hp;
                     any = true;
                 }
                 weight[i] = any ? (float) w : 0f;
             }
-        }
+        });
     }
 }
