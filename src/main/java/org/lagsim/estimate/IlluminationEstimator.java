@@ -29,14 +29,32 @@ public final class IlluminationEstimator {
 
     private IlluminationEstimator() {}
 
-    /** The task's result; its own exception when it failed (join would wrap one thrown on another thread). */
+    /**
+     * The task's result; its own exception when it failed: join rethrows an exception thrown on
+     * another thread as a copy whose message is the original's toString() and whose cause is the
+     * original, which is what the caller should see.
+     */
     private static <T> T joined(ForkJoinTask<T> task) {
         try {
             return task.join();
         } catch (RuntimeException e) {
-            if (e.getCause() instanceof RuntimeException && e.getCause().getClass() == e.getClass()) throw (RuntimeException) e.getCause();
+            Throwable c = e.getCause();
+            if (c instanceof RuntimeException && c.getClass() == e.getClass() && c.toString().equals(e.getMessage())) throw (RuntimeException) c;
             throw e;
         }
+    }
+
+    /** Joins every task (none is left running on the pool), then throws the first failure. */
+    private static void joinedAll(List<? extends ForkJoinTask<?>> tasks) {
+        RuntimeException first = null;
+        for (ForkJoinTask<?> t : tasks) {
+            try {
+                joined(t);
+            } catch (RuntimeException e) {
+                if (first == null) first = e;
+            }
+        }
+        if (first != null) throw first;
     }
 
     /**
@@ -46,24 +64,37 @@ public final class IlluminationEstimator {
      * (each angle's steps are a chain, only partly parallel inside).
      */
     private static void perAngle(int nA, IntConsumer task) {
-        if (nA <= Runtime.getRuntime().availableProcessors()) {
-            IntStream.range(0, nA).parallel().forEach(task);
-            return;
-        }
+        ForkJoinPool pool = nA <= Runtime.getRuntime().availableProcessors() ? ForkJoinPool.commonPool() : AnglePool.POOL;
         List<ForkJoinTask<?>> tasks = new ArrayList<>();
         for (int a = 0; a < nA; a++) {
             int angle = a;
-            tasks.add(AnglePool.POOL.submit(() -> task.accept(angle)));
+            tasks.add(pool.submit(() -> task.accept(angle)));
         }
-        for (ForkJoinTask<?> t : tasks) joined(t);
+        joinedAll(tasks);
     }
 
     /**
-     * One thread more than cores, kept (its threads keep their FFT plans, which a new thread would
-     * build again). Its threads are daemons, as in every ForkJoinPool.
+     * One thread more than cores, kept for the process (its threads keep their FFT plans between
+     * estimations of a series, which a new pool's threads would build again; idle workers retire
+     * after about a minute, so after a pause the plans are built once more). Its threads are
+     * daemons, as in every ForkJoinPool.
      */
     private static final class AnglePool {
         static final ForkJoinPool POOL = new ForkJoinPool(Runtime.getRuntime().availableProcessors() + 1);
+    }
+
+    /** The search, while the forked task runs beside it; when the search fails, the task is finished first (not left running on the pool), then the search's failure goes on. */
+    private static JointSelection.Choice searchBeside(ForkJoinTask<?> beside, java.util.function.Supplier<JointSelection.Choice> search) {
+        try {
+            return search.get();
+        } catch (RuntimeException | Error e) {
+            try {
+                beside.join();
+            } catch (RuntimeException ignored) {
+                // the search's own failure is the one to report
+            }
+            throw e;
+        }
     }
 
     /** The coarse search of all angles on these spectra and the joint choice of one peak per angle. */
@@ -101,14 +132,14 @@ public final class IlluminationEstimator {
         if (separateCoarse) {
             // The coarse search and the whole field's spectra (with the model band's tables) do not depend on each other: one core each.
             ForkJoinTask<ModelBand> fine = ForkJoinTask.adapt(() -> new ModelBand(new EstimationSpectra(frame, optics, background, settings.maxFieldPx(), false, true), background)).fork();
-            choice = search(new EstimationSpectra(frame, optics, background, Math.min(settings.maxFieldPx(), COARSE_FIELD_PX), true, false), settings, notes);
+            choice = searchBeside(fine, () -> search(new EstimationSpectra(frame, optics, background, Math.min(settings.maxFieldPx(), COARSE_FIELD_PX), true, false), settings, notes));
             model = joined(fine);
             sp = model.spectra();
         } else {
             sp = new EstimationSpectra(frame, optics, background, settings.maxFieldPx());
             EstimationSpectra whole = sp;
             ForkJoinTask<ModelBand> tables = ForkJoinTask.adapt(() -> new ModelBand(whole, background)).fork();
-            choice = search(sp, settings, notes);
+            choice = searchBeside(tables, () -> search(whole, settings, notes));
             model = joined(tables);
         }
         int nA = sp.nA;

@@ -14,6 +14,12 @@ final class KRefinement {
     /** Block size (2x-grid pixels) of the demodulated correlation. */
     private static final int BLOCK = 4;
 
+    static {
+        // Each block row must lie within one strip of the 2x grid, so the block sums need no
+        // synchronisation and do not depend on the number of threads.
+        if (DoubleGridInverse.STRIP % BLOCK != 0) throw new AssertionError("DoubleGridInverse.STRIP must be a multiple of KRefinement.BLOCK");
+    }
+
     private final int n, m, n2, bw, bh;
     private final float[] a2;   // the zero order's band on the 2x grid, real image
     private final float[] band; // the other band's raw-grid spectrum

@@ -50,9 +50,24 @@ class QuickStartScriptTest {
 
         String bench = run(bin, jar, null, "benchmark", "--sizes", "512");
         assertFalse(bench.contains("TieredStopAtLevel"), bench);
+
+        // --input=FILE is read for the size too.
+        String largeEquals = run(bin, jar, "2", "reconstruct", "--input=" + input, "--output", "x.tif");
+        assertFalse(largeEquals.contains("TieredStopAtLevel"), largeEquals);
+        // A collector the user chose replaces the serial one (the JVM refuses two).
+        String g1 = run(bin, jar, null, "-XX:+UseG1GC", "estimate", "--input", input.toString());
+        assertTrue(g1.contains("TieredStopAtLevel=1"), g1);
+        assertFalse(g1.contains("UseSerialGC"), g1);
+        assertTrue(g1.contains("-XX:+UseG1GC"), g1);
     }
 
+    /** Runs the script; a first argument starting with -XX: goes to LAGSIM_JAVA_OPTS instead. */
     private String run(Path bin, Path jar, String fullJitMb, String... args) throws Exception {
+        String javaOpts = null;
+        if (args.length > 0 && args[0].startsWith("-XX:")) {
+            javaOpts = args[0];
+            args = java.util.Arrays.copyOfRange(args, 1, args.length);
+        }
         String[] cmd = new String[args.length + 2];
         cmd[0] = "bash";
         cmd[1] = SCRIPT.toString();
@@ -62,6 +77,9 @@ class QuickStartScriptTest {
         pb.environment().put("LAGSIM_JAR", jar.toString());
         pb.environment().remove("LAGSIM_JIT");
         pb.environment().remove("LAGSIM_JAVA_OPTS");
+        pb.environment().remove("_JAVA_OPTIONS");
+        pb.environment().remove("JAVA_TOOL_OPTIONS");
+        if (javaOpts != null) pb.environment().put("LAGSIM_JAVA_OPTS", javaOpts);
         if (fullJitMb != null) pb.environment().put("LAGSIM_FULL_JIT_MB", fullJitMb);
         else pb.environment().remove("LAGSIM_FULL_JIT_MB");
         Process p = pb.start();
