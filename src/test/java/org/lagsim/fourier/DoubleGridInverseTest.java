@@ -37,7 +37,7 @@ class DoubleGridInverseTest {
 
     @Test
     void matchesZeroPaddingAndTheFullInverse() {
-        int[][] sizes = {{64, 48}, {80, 60}, {128, 128}};
+        int[][] sizes = {{64, 48}, {80, 60}, {128, 128}, {63, 45}, {45, 63}};
         for (int[] sz : sizes)
             for (double band : new double[] {0.3, 1}) {
                 int n = sz[0], m = sz[1];
