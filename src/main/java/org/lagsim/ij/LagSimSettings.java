@@ -48,6 +48,18 @@ public final class LagSimSettings {
     /** The alignment.json applied to the result, or empty. */
     public String alignment = "";
 
+    /** Settings for a custom lens with these optics (one emission), camera offset and filters; the rest as by default. */
+    public static LagSimSettings custom(Optics optics, double background, FilterSettings filters) {
+        LagSimSettings s = new LagSimSettings();
+        s.lens = Lens.CUSTOM;
+        s.customNa = optics.na();
+        s.customPixelNm = optics.pixelNm();
+        s.emissions = String.valueOf(optics.emissionNm());
+        s.background = background;
+        s.filters = filters;
+        return s;
+    }
+
     /** An independent copy (settings are mutable). */
     public LagSimSettings copy() {
         LagSimSettings c = new LagSimSettings();

@@ -6,7 +6,6 @@ import ij.process.FloatProcessor;
 import org.lagsim.batch.Cancellation;
 import org.lagsim.batch.ProgressListener;
 import org.lagsim.batch.StackReconstruction;
-import org.lagsim.optics.Lens;
 import org.lagsim.recon.FilterSettings;
 import org.lagsim.simulate.SimulatedStack;
 import pl.edu.icm.jlargearrays.ConcurrencyUtils;
@@ -28,13 +27,7 @@ public final class PluginTimings {
 
     public PluginTimings(SimulatedStack stack, FilterSettings filters) {
         this.stack = stack;
-        settings = new LagSimSettings();
-        settings.lens = Lens.CUSTOM;
-        settings.customNa = stack.optics().na();
-        settings.customPixelNm = stack.optics().pixelNm();
-        settings.emissions = String.valueOf(stack.optics().emissionNm());
-        settings.filters = filters;
-        settings.background = stack.cameraOffset();
+        settings = LagSimSettings.custom(stack.optics(), stack.cameraOffset(), filters);
         settings.estimationSlice = 1;
         settings.estimationFrame = 1;
         // As a user does: each Test! with another Wiener parameter.

@@ -4,7 +4,6 @@ import ij.ImagePlus;
 import ij.ImageStack;
 import ij.process.FloatProcessor;
 import org.junit.jupiter.api.Test;
-import org.lagsim.optics.Lens;
 import org.lagsim.recon.FilterScheme;
 import org.lagsim.recon.FilterSettings;
 import org.lagsim.recon.ReconstructionPlan;
@@ -29,14 +28,7 @@ class ParameterTestTest {
     }
 
     private static LagSimSettings settings(double wiener) {
-        LagSimSettings s = new LagSimSettings();
-        s.lens = Lens.CUSTOM;
-        s.customNa = STACK.optics().na();
-        s.customPixelNm = STACK.optics().pixelNm();
-        s.emissions = String.valueOf(STACK.optics().emissionNm());
-        s.background = STACK.cameraOffset();
-        s.filters = FilterSettings.builder().wienerParameter(wiener).build();
-        return s;
+        return LagSimSettings.custom(STACK.optics(), STACK.cameraOffset(), FilterSettings.builder().wienerParameter(wiener).build());
     }
 
     @Test
