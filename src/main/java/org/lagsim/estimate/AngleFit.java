@@ -15,6 +15,7 @@ final class AngleFit {
     private final ModelBand model;
     private float[] modelBand;   // the +1 band modelled at the current k
     private float[] modelWeight; // where both OTFs are usable there, the OTF at f - k
+    private float[] dataBand;    // the data's +1 band the last modulation fit separated
     // The last two modelled bands and their k: each costs two transforms, and the fits ask for the same k again.
     private final double[][] bandK = new double[2][];
     private final float[][] bands = new float[2][];
@@ -84,30 +85,13 @@ final class AngleFit {
         kx = cx;
         ky = cy;
         if (!small) return;
-        float[] data = sp.plusBand(angle, BandSeparation.forPhases(phases));
-        if (match(data, cx - bx, cy - by, weight) > match(data, cx, cy, weight)) {
+        // The band the modulation fit separated at k1: its phases differ from the final ones by the
+        // common offset only, a unit factor on the band, which the normalised match does not see.
+        float[] data = dataBand;
+        if (ZeroOrderTemplates.match(bandAt(cx - bx, cy - by), data, weight) > ZeroOrderTemplates.match(bandAt(cx, cy), data, weight)) {
             kx = cx - bx;
             ky = cy - by;
         }
-    }
-
-    /**
-     * How much of the data band the model band at (tx, ty) explains: |<T, D>|^2 / <T, T>, both seen
-     * through these weights (the OTF at f - k where both OTFs are usable), which stay the same for
-     * the k values compared.
-     */
-    private double match(float[] data, double tx, double ty, float[] weight) {
-        float[] t = bandAt(tx, ty);
-        double nr = 0, ni = 0, tt = 0;
-        for (int i = 0; i < weight.length; i++) {
-            double w = weight[i];
-            if (w == 0) continue;
-            double w2 = w * w, ar = t[2 * i], ai = t[2 * i + 1], br = data[2 * i], bi = data[2 * i + 1];
-            nr += w2 * (ar * br + ai * bi);
-            ni += w2 * (ar * bi - ai * br);
-            tt += w2 * (ar * ar + ai * ai);
-        }
-        return tt > 0 ? (nr * nr + ni * ni) / tt : 0;
     }
 
     private void fitPhasesAndModulation() {
@@ -116,6 +100,7 @@ final class AngleFit {
         modelWeight = t.wk;
         double[] ph = new PhaseFit(sp, angle, t).fit(perImagePhases);
         ModulationFit mf = new ModulationFit(sp, angle, ph, t);
+        dataBand = mf.dataBand;
         for (int p = 0; p < ph.length; p++) ph[p] += mf.phaseOffset;
         phases = ph;
         modulation = mf.modulation;

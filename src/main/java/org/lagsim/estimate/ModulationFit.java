@@ -13,9 +13,12 @@ import org.lagsim.model.BandSeparation;
 final class ModulationFit {
     /** Modulation m of 1 + m cos(...) (not clamped: NaN when the fit has no signal) and the phase offset (rad). */
     final double modulation, phaseOffset;
+    /** The data's +1 band separated with the phases given (before the offset is added). */
+    final float[] dataBand;
 
     ModulationFit(EstimationSpectra sp, int angle, double[] phases, ZeroOrderTemplates t) {
         float[] plus = sp.plusBand(angle, BandSeparation.forPhases(phases));
+        dataBand = plus;
         double nr = 0, ni = 0, den = 0, noise = 0;
         for (int i = 0; i < t.wk.length; i++) {
             if (t.wk[i] == 0) continue;

@@ -126,19 +126,7 @@ final class PhaseFit {
      * both seen through the OTF at f - k.
      */
     private double bandMatch(double[] ph) {
-        float[] plus = sp.plusBand(angle, BandSeparation.forPhases(ph));
-        float[] wk = t.wk, model = t.plus;
-        double nr = 0, ni = 0, mm = 0, dd = 0;
-        for (int i = 0; i < wk.length; i++) {
-            if (wk[i] == 0) continue;
-            double br = plus[2 * i] * wk[i], bi = plus[2 * i + 1] * wk[i];
-            double ar = model[2 * i] * wk[i], ai = model[2 * i + 1] * wk[i];
-            nr += ar * br + ai * bi;
-            ni += ar * bi - ai * br;
-            mm += ar * ar + ai * ai;
-            dd += br * br + bi * bi;
-        }
-        return mm > 0 && dd > 0 ? (nr * nr + ni * ni) / (mm * dd) : 0;
+        return ZeroOrderTemplates.match(t.plus, sp.plusBand(angle, BandSeparation.forPhases(ph)), t.wk);
     }
 
     private static double maxDeviation(double[] a, double[] b) {

@@ -82,4 +82,22 @@ final class ZeroOrderTemplates {
             }
         });
     }
+
+    /**
+     * Normalised match (0..1) of a data band against a modelled band, both seen through the
+     * weights wk (the OTF at f - k where both OTFs are usable): |<T, D>|^2 / (<T, T> <D, D>).
+     */
+    static double match(float[] model, float[] data, float[] wk) {
+        double nr = 0, ni = 0, mm = 0, dd = 0;
+        for (int i = 0; i < wk.length; i++) {
+            if (wk[i] == 0) continue;
+            double br = data[2 * i] * wk[i], bi = data[2 * i + 1] * wk[i];
+            double ar = model[2 * i] * wk[i], ai = model[2 * i + 1] * wk[i];
+            nr += ar * br + ai * bi;
+            ni += ar * bi - ai * br;
+            mm += ar * ar + ai * ai;
+            dd += br * br + bi * bi;
+        }
+        return mm > 0 && dd > 0 ? (nr * nr + ni * ni) / (mm * dd) : 0;
+    }
 }
